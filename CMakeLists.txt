@@ -1,0 +1,71 @@
+cmake_minimum_required(VERSION 3.18)
+project(vmc VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(VMC_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(VMC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(Boost REQUIRED COMPONENTS iostreams filesystem system)
+
+add_compile_options(-Wall -Wextra)
+
+# Linear-systems core and the chapter 6-8 realisability analysis.
+add_library(vmc_analysis
+  analysis/lti/polynomial.cpp
+  analysis/lti/transfer_function.cpp
+  analysis/lti/state_space.cpp
+  analysis/lti/frequency_response.cpp
+  analysis/lti/time_response.cpp
+  analysis/realisability/linear_vmc_system.cpp
+  analysis/realisability/frequency_search.cpp
+  analysis/realisability/small_gain.cpp
+  analysis/realisability/spreads.cpp
+  analysis/realisability/passivity.cpp
+  analysis/realisability/closed_loop.cpp
+  analysis/realisability/realisability_report.cpp
+  analysis/loci/parameter_locus.cpp
+  models/actuators/actuator.cpp
+  models/linear/linear_vmc_problem.cpp
+  models/linear/chapter8.cpp
+)
+target_include_directories(vmc_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vmc_analysis PUBLIC Eigen3::Eigen)
+
+# Plots (gnuplot-iostream) and reports (tables, JSON, CSV).
+add_library(vmc_output
+  plots/plot_writer.cpp
+  plots/analysis_plots.cpp
+  reports/analysis_report.cpp
+  reports/output_directory.cpp
+)
+target_include_directories(vmc_output PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vmc_output PUBLIC vmc_analysis nlohmann_json::nlohmann_json Boost::iostreams Boost::filesystem Boost::system)
+
+# Command-line front end.
+add_library(vmc_cli_lib
+  cli/problem_config.cpp
+  cli/analyze_command.cpp
+  cli/locus_command.cpp
+)
+target_include_directories(vmc_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vmc_cli_lib PUBLIC vmc_output CLI11::CLI11 tomlplusplus::tomlplusplus)
+add_executable(vmc cli/main.cpp)
+target_link_libraries(vmc PRIVATE vmc_cli_lib)
+
+if(VMC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(VMC_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,51 @@
+#pragma once
+// Frequency responses on grids, and singular values.
+//
+// A state-space response C (jw I - A)^-1 B + D is evaluated through the Hessenberg form
+// A = Q H Q^T, computed once: each frequency then costs one O(n^2) Hessenberg solve per input
+// instead of an O(n^3) LU, and stays accurate where evaluating high-order coefficient
+// polynomials would not (Laub 1981).
+
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "analysis/lti/state_space.hpp"
+#include "analysis/lti/transfer_function.hpp"
+
+namespace vmc {
+
+/// n points from w_lo to w_hi (rad/s), evenly spaced in log10(w); both ends included.
+std::vector<double> logspace(double w_lo_rad_s, double w_hi_rad_s, int n);
+
+class FrequencyResponseEvaluator {
+ public:
+  explicit FrequencyResponseEvaluator(const StateSpace& sys);
+  /// G(jw), outputs x inputs.
+  Eigen::MatrixXcd at(double w_rad_s) const;
+  /// G(s) at any complex point s.
+  Eigen::MatrixXcd atPoint(Complex s) const;
+
+ private:
+  Eigen::MatrixXd hessenberg_;
+  Eigen::MatrixXcd b_in_basis_;  // Q^T B
+  Eigen::MatrixXcd c_in_basis_;  // C Q
+  Eigen::MatrixXcd d_;
+};
+
+/// Responses at every grid frequency.
+std::vector<Eigen::MatrixXcd> frequencyResponse(const StateSpace& sys, const std::vector<double>& w_rad_s);
+std::vector<Complex> frequencyResponse(const TransferFunction& tf, const std::vector<double>& w_rad_s);
+
+/// Singular values, largest first.
+Eigen::VectorXd singularValues(const Eigen::MatrixXcd& m);
+double maxSingularValue(const Eigen::MatrixXcd& m);
+double minSingularValue(const Eigen::MatrixXcd& m);
+
+/// Magnitude in dB and phase in degrees, phase unwrapped along the grid.
+struct Bode {
+  std::vector<double> w_rad_s, magnitude_db, phase_deg;
+};
+Bode bode(const std::vector<double>& w_rad_s, const std::vector<Complex>& response);
+
+}  // namespace vmc

@@ -1,0 +1,38 @@
+#pragma once
+// Passivity of the closed loop as the environment sees it (section 7.3), derived rather than
+// copied: the printed (7.7) adds j w CL'^T(-j w) where the Hermitian part needs it subtracted, and
+// (7.8) has the phase band's sign flipped.
+//
+// The port the environment sees maps torque tau_env to joint position theta (CL'); power flows as
+// tau_env . theta_dot, so the port admittance is Y(s) = s CL'(s). The port is passive iff Y is
+// positive real: CL' stable (no poles in Re s >= 0 beyond the pole-free case handled here) and
+//   H(w) = Y(jw) + Y(jw)^H >= 0  for all w >= 0     (corrected 7.7; 7.9 restricts to w <= w_env)
+// SISO: Re[j w CL'(j w)] >= 0  <=>  -180 deg <= phase CL'(j w) <= 0 deg  (corrected 7.8).
+// For a point mass (R = 1/(M s^2)) this is Im VM'(j w) >= 0: the realised virtual model must
+// dissipate at every frequency, the mass itself being lossless.
+
+#include <utility>
+#include <vector>
+
+#include "analysis/realisability/frequency_search.hpp"
+
+namespace vmc {
+
+struct PassivityResult {
+  bool pass = false;
+  bool stable = false;                 ///< CL' has all poles in the open left half plane
+  double min_eig = 0.0;                ///< min over the searched band of lambda_min(H(w))
+  double min_eig_w_rad_s = 0.0;
+  double w_env_rad_s = 0.0;            ///< upper end of the band checked (+inf: all w)
+  double tolerance = 0.0;              ///< passive where lambda_min(H) / (2 sigma_max(Y)) >= -tolerance
+  std::vector<std::pair<double, double>> fail_bands;  ///< rad/s; a band reaching the search end
+                                                      ///< reports the end of the search range
+};
+
+/// w_env = +inf checks every frequency (7.7); a finite w_env checks w <= w_env (7.9).
+PassivityResult passivityTest(const LinearVmcProblem& p, double w_env_rad_s);
+
+/// lambda_min of the Hermitian part of Y(jw) = jw CL'(jw).
+double hermitianPartMinEigenvalue(const LinearVmcProblem& p, double w_rad_s);
+
+}  // namespace vmc

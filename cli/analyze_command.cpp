@@ -1,0 +1,41 @@
+#include "cli/analyze_command.hpp"
+
+#include <fstream>
+#include <iostream>
+
+#include "analysis/realisability/realisability_report.hpp"
+#include "plots/analysis_plots.hpp"
+#include "reports/analysis_report.hpp"
+#include "reports/output_directory.hpp"
+
+namespace vmc::cli {
+
+AnalyzeCommand::AnalyzeCommand(CLI::App& parent) {
+  app_ = parent.add_subcommand(
+      "analyze",
+      "Can this virtual model be realised with these actuators? Small-gain stability (7.3), passivity "
+      "(7.7/7.9), spreads of VM' and CL' below w_b (7.2), poles of CL and CL'. Default: thesis chapter 8 "
+      "(point mass M_r under a virtual spring-damper, SEA actuator). Frequencies in rad/s, SI units.");
+  flags_ = std::make_unique<ProblemFlags>(*app_);
+  app_->add_flag("--json", json_, "print one JSON object instead of the table");
+  app_->add_option("--out", out_dir_, "write CSV data, PNG and SVG plots (and their gnuplot scripts) to this folder");
+}
+
+int AnalyzeCommand::run() {
+  const ProblemConfig config = flags_->resolve();
+  const LinearVmcProblem problem = config.build();
+  const RealisabilityReport report = analyzeRealisability(problem, config["wb"], config["wenv"]);
+  const nlohmann::json json = analysisJson(report, config.values, config.actuator);
+  if (json_) std::cout << json.dump(2) << "\n";
+  else printAnalysisTable(std::cout, report, config.values, config.actuator);
+  if (!out_dir_.empty()) {
+    OutputDirectory out(out_dir_);
+    std::ofstream(out.file("analysis.json")) << json.dump(2) << "\n";
+    writeAnalysisPlots(out, problem, report);
+    out.commit();
+    std::cerr << "vmc analyze: wrote results and plots to " << out.target().string() << "\n";
+  }
+  return 0;
+}
+
+}  // namespace vmc::cli

@@ -1,0 +1,25 @@
+#pragma once
+// `vmc locus`: the poles of CL' as one scalar parameter moves (thesis Figure 8-4, generalised).
+
+#include <string>
+
+#include "cli/command.hpp"
+#include "cli/problem_config.hpp"
+
+namespace vmc::cli {
+
+class LocusCommand : public Command {
+ public:
+  explicit LocusCommand(CLI::App& parent);
+  int run() override;
+
+ private:
+  std::unique_ptr<ProblemFlags> flags_;
+  std::string param_ = "wv";
+  double from_ = 1.0, to_ = 60.0;
+  double max_move_ = 0.02;
+  bool json_ = false;
+  std::string out_dir_;
+};
+
+}  // namespace vmc::cli

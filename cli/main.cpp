@@ -1,0 +1,42 @@
+// vmc: virtual model control analysis under real actuator limits.
+
+#include <iostream>
+#include <memory>
+#include <vector>
+
+#include "cli/analyze_command.hpp"
+#include "cli/locus_command.hpp"
+#include "models/parameter_error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"vmc: design and analyse virtual model control of legged robots under real actuator limits "
+               "(Pratt 1995). Run `vmc COMMAND --help` for each command's options."};
+  app.require_subcommand(1);
+  std::vector<std::unique_ptr<vmc::cli::Command>> commands;
+  commands.push_back(std::make_unique<vmc::cli::AnalyzeCommand>(app));
+  commands.push_back(std::make_unique<vmc::cli::LocusCommand>(app));
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "vmc: error: " << e.what() << " (see vmc --help)\n";
+    return 2;
+  }
+  for (const auto& command : commands) {
+    if (!command->selected()) continue;
+    const std::string name = command->app()->get_name();
+    try {
+      return command->run();
+    } catch (const vmc::ParameterError& e) {
+      std::cerr << "vmc " << name << ": error: " << e.what() << "\n";
+      return 2;
+    } catch (const std::exception& e) {
+      std::cerr << "vmc " << name << ": failed: " << e.what() << "\n";
+      return 1;
+    }
+  }
+  return 2;
+}

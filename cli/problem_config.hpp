@@ -1,0 +1,63 @@
+#pragma once
+// The user-facing description of a linear VMC problem: named scalar parameters (the flags of
+// `vmc analyze` and keys of a TOML config file) plus optional matrices for MIMO problems.
+// Precedence: built-in defaults (thesis chapter 8) < config file < command-line flags.
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <Eigen/Dense>
+
+#include "models/linear/linear_vmc_problem.hpp"
+
+namespace vmc::cli {
+
+struct ScalarParameter {
+  std::string key;          ///< flag --key and config key
+  double default_value;
+  std::string description;  ///< with units
+  bool positive;            ///< must be > 0 (else >= 0 or free, see validation)
+};
+
+/// Every scalar parameter, in the order --help lists them.
+const std::vector<ScalarParameter>& scalarParameters();
+
+struct MimoMatrices {
+  Eigen::MatrixXd robot_mass, robot_damping, robot_stiffness, vm_stiffness, vm_damping;
+};
+
+struct ProblemConfig {
+  std::map<std::string, double> values;  ///< every key of scalarParameters()
+  std::string actuator = "sea";          ///< sea | sea-physical | ideal | bandlimited
+  std::optional<MimoMatrices> mimo;      ///< replaces the point mass and chapter-8 virtual model
+
+  double operator[](const std::string& key) const { return values.at(key); }
+  /// Defaults of thesis chapter 8.
+  static ProblemConfig defaults();
+  /// Reads a TOML file (see configs/ for examples); throws ConfigError naming the key and value.
+  void mergeFile(const std::string& path);
+  /// Builds and validates the problem; throws ParameterError.
+  LinearVmcProblem build() const;
+  /// True where the key changes the problem as built from this config (false: wv with MIMO matrices).
+  bool affectsProblem(const std::string& key) const;
+};
+
+/// Flags for every scalar, --actuator and --config, attached to a subcommand. After parsing,
+/// call resolve() to get defaults < file < flags.
+class ProblemFlags {
+ public:
+  explicit ProblemFlags(CLI::App& app);
+  ProblemConfig resolve() const;
+
+ private:
+  std::map<std::string, double> flag_values_;
+  std::map<std::string, CLI::Option*> flag_options_;
+  std::string actuator_;
+  CLI::Option* actuator_option_ = nullptr;
+  std::string config_path_;
+};
+
+}  // namespace vmc::cli
