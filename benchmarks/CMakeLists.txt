@@ -1,1 +1,3 @@
-
+find_package(benchmark REQUIRED)
+add_executable(vmc_benchmarks frequency_response_benchmark.cpp locus_benchmark.cpp)
+target_link_libraries(vmc_benchmarks PRIVATE vmc_analysis benchmark::benchmark_main)

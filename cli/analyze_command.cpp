@@ -25,9 +25,9 @@ int AnalyzeCommand::run() {
   const ProblemConfig config = flags_->resolve();
   const LinearVmcProblem problem = config.build();
   const RealisabilityReport report = analyzeRealisability(problem, config["wb"], config["wenv"]);
-  const nlohmann::json json = analysisJson(report, config.values, config.actuator);
+  const nlohmann::json json = analysisJson(report, config.relevantValues(), config.actuator);
   if (json_) std::cout << json.dump(2) << "\n";
-  else printAnalysisTable(std::cout, report, config.values, config.actuator);
+  else printAnalysisTable(std::cout, report, config.relevantValues(), config.actuator);
   if (!out_dir_.empty()) {
     OutputDirectory out(out_dir_);
     std::ofstream(out.file("analysis.json")) << json.dump(2) << "\n";

@@ -134,6 +134,13 @@ bool ProblemConfig::affectsProblem(const std::string& key) const {
   return true;
 }
 
+std::map<std::string, double> ProblemConfig::relevantValues() const {
+  std::map<std::string, double> relevant;
+  for (const auto& [key, value] : values)
+    if (affectsProblem(key) || key == "wb" || key == "wenv") relevant[key] = value;
+  return relevant;
+}
+
 namespace {
 ActuatorModel buildActuator(const ProblemConfig& c) {
   if (c.actuator == "ideal") return idealTorqueSource();

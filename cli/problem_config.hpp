@@ -43,6 +43,9 @@ struct ProblemConfig {
   LinearVmcProblem build() const;
   /// True where the key changes the problem as built from this config (false: wv with MIMO matrices).
   bool affectsProblem(const std::string& key) const;
+  /// The values that matter for this problem (what a report should list): those that affect it,
+  /// plus the analysis settings wb and wenv.
+  std::map<std::string, double> relevantValues() const;
 };
 
 /// Flags for every scalar, --actuator and --config, attached to a subcommand. After parsing,

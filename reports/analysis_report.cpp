@@ -13,7 +13,7 @@ using nlohmann::json;
 namespace {
 json bandsJson(const std::vector<std::pair<double, double>>& bands) {
   json out = json::array();
-  for (const auto& [lo, hi] : bands) out.push_back({lo, hi});
+  for (const auto& [lo, hi] : bands) out.push_back({jsonNumber(lo), jsonNumber(hi)});  // null: +infinity
   return out;
 }
 

@@ -1,1 +1,22 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+# One folder of tests per part of the library; each folder's files are compiled into vmc_tests.
+file(GLOB VMC_TEST_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/lti/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/models/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/realisability/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/loci/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/reports/*.cpp
+)
+add_executable(vmc_tests ${VMC_TEST_SOURCES})
+target_link_libraries(vmc_tests PRIVATE vmc_cli_lib GTest::gtest_main)
+gtest_discover_tests(vmc_tests DISCOVERY_TIMEOUT 60)
+
+# End-to-end tests of the vmc binary: exit codes, JSON contract, output folders.
+add_executable(vmc_cli_tests cli/cli_test.cpp)
+target_link_libraries(vmc_cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(vmc_cli_tests PRIVATE VMC_BINARY="$<TARGET_FILE:vmc>"
+                                                  VMC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(vmc_cli_tests vmc)
+gtest_discover_tests(vmc_cli_tests DISCOVERY_TIMEOUT 60)

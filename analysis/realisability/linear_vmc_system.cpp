@@ -47,7 +47,9 @@ MatrixXcd multiplicativeError(const LinearVmcProblem& p, Complex s) {
   const MatrixXcd vm = virtualModel(p, s);
   const MatrixXcd z_vm_inv =
       solveOrThrow(vm.transpose(), actuatorImpedance(p, s).transpose(), "E(s): VM(s) is singular").transpose();
-  return identity(p) - actuatorGain(p, s) + z_vm_inv;
+  MatrixXcd defect = MatrixXcd::Zero(p.joints(), p.joints());
+  for (int i = 0; i < p.joints(); ++i) defect(i, i) = p.actuators[i].gainDefect()(s);
+  return defect + z_vm_inv;
 }
 
 MatrixXcd loopTransfer(const LinearVmcProblem& p, Complex s) {
@@ -58,12 +60,12 @@ MatrixXcd loopTransfer(const LinearVmcProblem& p, Complex s) {
 }
 
 namespace {
-/// R (I + R V)^-1 = (R^-1 + V)^-1 when R is invertible; the first form is used so that a
-/// singular R^-1 (robot resonance exactly on the evaluation point) is not a special case.
+/// theta = R (tau_env - V theta)  =>  theta = (I + R V)^-1 R tau_env.  (The printed 7.5-7.6 put
+/// R first, R (I + R V)^-1, which equals this only when R and V commute, e.g. SISO.)  Solving
+/// with R rather than inverting R^-1 + V keeps a robot resonance on the evaluation point harmless.
 MatrixXcd closeLoop(const LinearVmcProblem& p, Complex s, const MatrixXcd& impedance) {
   const MatrixXcd r = robotAdmittance(p, s);
-  const MatrixXcd loop = identity(p) + r * impedance;
-  return solveOrThrow(loop.transpose(), r.transpose(), "closed loop: I + R VM is singular").transpose();
+  return solveOrThrow(identity(p) + r * impedance, r, "closed loop: I + R VM is singular");
 }
 }  // namespace
 

@@ -11,8 +11,10 @@
 //   controller   tau_d = -VM theta,         VM = K_v + B_v s                     (8.1 generalised)
 //   actuators    tau   = G tau_d + Z theta  (G, Z diagonal, Z -> -k_s for an SEA)
 //   so           tau   = -VM' theta         VM' = G VM - Z                       (7.4)
-//   environment  tau_R = tau + tau_env,     CL  = R (I + R VM)^-1                (7.5)
-//                                           CL' = R (I + R VM')^-1               (7.6)
+//   environment  tau_R = tau + tau_env,     CL  = (I + R VM)^-1 R                (7.5)
+//                                           CL' = (I + R VM')^-1 R               (7.6)
+//   (7.5-7.6 print R (I + R VM)^-1: the same for SISO, but in MIMO the loop theta = R(tau_env -
+//   VM theta) gives (I + R VM)^-1 R = R (I + VM R)^-1, which is what is implemented.)
 //   error        VM' = (I - E) VM           E   = (I - G) + Z VM^-1              (7.1)
 //   loop seen by E (w = E z, z = VM theta)  T   = -VM R (I + VM R)^-1            (7.2)
 // The sign of T does not enter the small-gain test (7.3), which uses singular values only.
@@ -41,9 +43,9 @@ Eigen::MatrixXcd actualVirtualModel(const LinearVmcProblem& p, Complex s);
 Eigen::MatrixXcd multiplicativeError(const LinearVmcProblem& p, Complex s);
 /// T = -VM R (I + VM R)^-1 (7.2).
 Eigen::MatrixXcd loopTransfer(const LinearVmcProblem& p, Complex s);
-/// CL = R (I + R VM)^-1 (7.5).
+/// CL = (I + R VM)^-1 R (7.5, order corrected for MIMO).
 Eigen::MatrixXcd desiredClosedLoop(const LinearVmcProblem& p, Complex s);
-/// CL' = R (I + R VM')^-1 (7.6).
+/// CL' = (I + R VM')^-1 R (7.6, order corrected for MIMO).
 Eigen::MatrixXcd actualClosedLoop(const LinearVmcProblem& p, Complex s);
 /// The admittance the environment sees at the joints, torque -> velocity: Y = s CL'.
 Eigen::MatrixXcd portAdmittance(const LinearVmcProblem& p, Complex s);

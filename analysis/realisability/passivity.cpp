@@ -25,6 +25,93 @@ double hermitianPartMinEigenvalue(const LinearVmcProblem& p, double w) {
   return hermitianPartEigenvalues(p, w).minCoeff();
 }
 
+double normalizedHermitianMinEigenvalue(const LinearVmcProblem& p, double w) {
+  const Eigen::MatrixXcd y = portAdmittance(p, Complex(0.0, w));
+  const double size = 2.0 * singularValues(y)(0);
+  return size > 0.0 ? hermitianPartMinEigenvalue(p, w) / size : 0.0;
+}
+
+namespace {
+
+using ComplexPolynomial = std::vector<Complex>;  // ascending powers of w
+
+/// A(jw) for a real polynomial A(s), as a polynomial in w: coefficient a_k j^k (conjugated: (-j)^k).
+ComplexPolynomial onImaginaryAxis(const Polynomial& a, bool conjugate) {
+  ComplexPolynomial c(std::max(a.degree() + 1, 0));
+  const Complex j(0.0, conjugate ? -1.0 : 1.0);
+  Complex power = 1.0;
+  for (int k = 0; k <= a.degree(); ++k, power *= j) c[k] = a[k] * power;
+  return c;
+}
+
+ComplexPolynomial multiply(const ComplexPolynomial& a, const ComplexPolynomial& b) {
+  if (a.empty() || b.empty()) return {};
+  ComplexPolynomial c(a.size() + b.size() - 1, 0.0);
+  for (size_t i = 0; i < a.size(); ++i)
+    for (size_t k = 0; k < b.size(); ++k) c[i + k] += a[i] * b[k];
+  return c;
+}
+
+/// For one joint, CL' = Da / P with P = (M s^2 + D s + K) Da + N_G (K_v + B_v s) - N_Z (the
+/// corrected characteristic polynomial of 8.9), so Re Y(jw) = Re[jw Da(jw) conj(P(jw))] / |P(jw)|^2.
+/// Returns the numerator, a real polynomial in w whose positive roots are the only places where
+/// the SISO port can change between passive and active.
+Polynomial realPartNumerator(const LinearVmcProblem& p) {
+  const ActuatorModel& a = p.actuators[0];
+  Polynomial da = a.G.den(), ng = a.G.num(), nz = a.Z.num();
+  if (!a.G.den().approxEqual(a.Z.den(), 1e-14)) {
+    da = a.G.den() * a.Z.den();
+    ng = a.G.num() * a.Z.den();
+    nz = a.Z.num() * a.G.den();
+  }
+  const Polynomial robot{p.robot.stiffness(0, 0), p.robot.damping(0, 0), p.robot.mass(0, 0)};
+  const Polynomial vm{p.virtual_model.stiffness(0, 0), p.virtual_model.damping(0, 0)};
+  const Polynomial characteristic = robot * da + ng * vm - nz;
+  const ComplexPolynomial jw_da = multiply({0.0, Complex(0.0, 1.0)}, onImaginaryAxis(da, false));
+  const ComplexPolynomial product = multiply(jw_da, onImaginaryAxis(characteristic, true));
+  std::vector<double> real(product.size());
+  for (size_t k = 0; k < product.size(); ++k) real[k] = product[k].real();
+  return Polynomial(std::move(real));
+}
+
+/// The positive real roots of the numerator, sorted: candidate band edges, exact to root accuracy.
+std::vector<double> positiveRealRoots(const Polynomial& poly) {
+  std::vector<double> edges;
+  for (const Complex& r : poly.roots())
+    if (r.real() > 0.0 && std::abs(r.imag()) <= 1e-7 * std::abs(r)) edges.push_back(r.real());
+  std::sort(edges.begin(), edges.end());
+  return edges;
+}
+
+constexpr double kRoundOff = 1e-12;  ///< normalized lambda_min above -kRoundOff counts as >= 0
+
+/// SISO bands from the sign of Re Y between consecutive candidate edges (signs read pointwise,
+/// so a spurious root of a round-off-level numerator changes nothing).
+std::vector<std::pair<double, double>> exactSisoBands(const LinearVmcProblem& p) {
+  const std::vector<double> edges = positiveRealRoots(realPartNumerator(p));
+  std::vector<double> bounds{0.0};
+  bounds.insert(bounds.end(), edges.begin(), edges.end());
+  bounds.push_back(HUGE_VAL);
+  std::vector<std::pair<double, double>> bands;
+  for (size_t i = 0; i + 1 < bounds.size(); ++i) {
+    const double lo = bounds[i], hi = bounds[i + 1];
+    const double probe = (lo == 0.0) ? (std::isinf(hi) ? 1.0 : hi / 2.0) : (std::isinf(hi) ? 2.0 * lo : std::sqrt(lo * hi));
+    if (normalizedHermitianMinEigenvalue(p, probe) >= -kRoundOff) continue;
+    if (!bands.empty() && bands.back().second == lo) bands.back().second = hi;  // a double root inside a band
+    else bands.emplace_back(lo, hi);
+  }
+  return bands;
+}
+
+std::vector<std::pair<double, double>> clipTo(std::vector<std::pair<double, double>> bands, double w_max) {
+  std::vector<std::pair<double, double>> clipped;
+  for (auto [lo, hi] : bands)
+    if (lo < w_max) clipped.emplace_back(lo, std::min(hi, w_max));
+  return clipped;
+}
+
+}  // namespace
+
 PassivityResult passivityTest(const LinearVmcProblem& p, double w_env) {
   requirePositive("wenv", w_env == HUGE_VAL ? 1.0 : w_env, "environment roll-off frequency, rad/s");
   const std::vector<Complex> roots = characteristicRoots(p);
@@ -36,20 +123,21 @@ PassivityResult passivityTest(const LinearVmcProblem& p, double w_env) {
   PassivityResult r;
   r.w_env_rad_s = w_env;
   r.stable = isStable(actualClosedLoopSystem(p).poles());
+  r.tolerance = kRoundOff;
   const FrequencyFunction lambda_min = [&p](double w) { return hermitianPartMinEigenvalue(p, w); };
   const Extremum lowest = minimize(lambda_min, grid);
   r.min_eig = lowest.value;
   r.min_eig_w_rad_s = lowest.w_rad_s;
-  // Bands are found on lambda_min(H) / (2 sigma_max(Y)), which has the sign of lambda_min(H) but
-  // is scale-free (the cosine of the phase of Y in SISO): Y rolls off by decades at high frequency,
-  // where an absolute tolerance would hide a genuine loss of passivity.
-  r.tolerance = 1e-9;
-  const FrequencyFunction normalized = [&p](double w) {
-    const Eigen::MatrixXcd y = portAdmittance(p, Complex(0.0, w));
-    const double size = 2.0 * singularValues(y)(0);
-    return size > 0.0 ? hermitianPartMinEigenvalue(p, w) / size : 0.0;
-  };
-  r.fail_bands = bandsBelow(normalized, grid, -r.tolerance);
+  if (p.joints() == 1) {
+    r.fail_bands = clipTo(exactSisoBands(p), w_env);
+  } else {
+    // lambda_min(H) / (2 sigma_max(Y)) has the sign of lambda_min(H) but no units: Y rolls off by
+    // decades, where an absolute tolerance would hide a genuine loss of passivity.
+    const FrequencyFunction normalized = [&p](double w) { return normalizedHermitianMinEigenvalue(p, w); };
+    r.fail_bands = bandsBelow(normalized, grid, -kRoundOff);
+    if (!r.fail_bands.empty() && r.fail_bands.back().second >= grid.back() && w_env == HUGE_VAL)
+      r.fail_bands.back().second = HUGE_VAL;  // still active at the end of the search: open-ended
+  }
   r.pass = r.stable && r.fail_bands.empty();
   return r;
 }

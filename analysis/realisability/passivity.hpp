@@ -25,14 +25,19 @@ struct PassivityResult {
   double min_eig_w_rad_s = 0.0;
   double w_env_rad_s = 0.0;            ///< upper end of the band checked (+inf: all w)
   double tolerance = 0.0;              ///< passive where lambda_min(H) / (2 sigma_max(Y)) >= -tolerance
-  std::vector<std::pair<double, double>> fail_bands;  ///< rad/s; a band reaching the search end
-                                                      ///< reports the end of the search range
+  /// rad/s; +inf as upper end: still active as w -> infinity (SISO: exact; MIMO: active at the
+  /// end of the search range, three decades above the fastest root).
+  std::vector<std::pair<double, double>> fail_bands;
 };
 
 /// w_env = +inf checks every frequency (7.7); a finite w_env checks w <= w_env (7.9).
+/// Fail bands: one joint, exactly, from the positive real roots of the numerator of Re Y(jw)
+/// (a polynomial in w); several joints, on the pole-seeded refined grid of frequency_search.hpp.
 PassivityResult passivityTest(const LinearVmcProblem& p, double w_env_rad_s);
 
 /// lambda_min of the Hermitian part of Y(jw) = jw CL'(jw).
 double hermitianPartMinEigenvalue(const LinearVmcProblem& p, double w_rad_s);
+/// The same divided by 2 sigma_max(Y): the cosine of the phase of Y in SISO; scale-free.
+double normalizedHermitianMinEigenvalue(const LinearVmcProblem& p, double w_rad_s);
 
 }  // namespace vmc

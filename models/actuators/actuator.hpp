@@ -19,6 +19,10 @@ struct ActuatorModel {
   std::string name;
   TransferFunction G;  ///< desired torque -> actual torque (dimensionless)
   TransferFunction Z;  ///< load position -> actual torque (N/m or N m/rad), sign as above
+
+  /// 1 - G as (den - num) / den: exact where G -> 1 (low frequency), where evaluating 1 - G(s)
+  /// in floating point would cancel catastrophically.
+  TransferFunction gainDefect() const { return {G.den() - G.num(), G.den()}; }
 };
 
 /// Normalized SEA of eqs 6.2-6.3:

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Installs the Debian packages vmc needs, and nothing when they are all present (idempotent).
+set -euo pipefail
+
+packages=(
+  cmake g++ make pkg-config
+  libeigen3-dev                 # linear algebra
+  libcli11-dev                  # command-line parsing
+  nlohmann-json3-dev            # JSON output
+  libtomlplusplus-dev           # TOML config files
+  libgnuplot-iostream-dev libboost-iostreams-dev libboost-filesystem-dev libboost-system-dev
+  gnuplot-nox fonts-dejavu-core # plots: pngcairo and svg terminals, a font for their text
+  libgtest-dev libbenchmark-dev # tests and benchmarks
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+echo "install-deps: installing ${missing[*]}"
+sudo_cmd=()
+[ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
+"${sudo_cmd[@]}" apt-get update -q
+DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"

@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# The main job of the README: installs, builds, and reproduces the thesis's chapter 8 example
+# (Figures 6-3 and 8-1 to 8-4) with the built-in defaults. Results go to results/chapter8/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/build.sh
+out=results/chapter8
+mkdir -p "$out"
+for wv in 5 10 25; do   # Figures 8-1, 8-2, 8-3: w_v = w_n/6, w_n/3, 5 w_n/6
+  echo "== vmc analyze --wv $wv"
+  build/vmc analyze --wv "$wv" --out "$out/analyze-wv$wv"
+done
+echo "== vmc locus (Figure 8-4: w_v from 1 to 60 rad/s)"
+build/vmc locus --out "$out/locus-wv"
+echo
+echo "main: results and plots (CSV, PNG, SVG, gnuplot scripts) are in $(pwd)/$out"

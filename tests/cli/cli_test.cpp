@@ -1,0 +1,166 @@
+// End-to-end tests of the vmc binary: the JSON contract, exit codes, one-line errors, and that
+// failed runs leave no output folder behind.
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CommandResult {
+  int exit_code;
+  std::string out, err;
+};
+
+CommandResult vmc(const std::string& args) {
+  const fs::path err_file = fs::temp_directory_path() / ("vmc_cli_err_" + std::to_string(::getpid()));
+  const std::string cmd = std::string(VMC_BINARY) + " " + args + " 2>" + err_file.string();
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) out.append(buf.data(), n);
+  const int status = pclose(pipe);
+  std::ifstream e(err_file);
+  std::string err((std::istreambuf_iterator<char>(e)), std::istreambuf_iterator<char>());
+  fs::remove(err_file);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out, err};
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("vmc_cli_" + std::to_string(::getpid()) + "_" + name);
+  fs::remove_all(p);
+  return p;
+}
+
+int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+TEST(AnalyzeCommand, JsonFollowsTheContract) {
+  const CommandResult r = vmc("analyze --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["small_gain"]["pass"].get<bool>());
+  EXPECT_GT(j["small_gain"]["margin"].get<double>(), 1.0);
+  EXPECT_GT(j["small_gain"]["worst_w"].get<double>(), 0.0);
+  EXPECT_TRUE(j["passivity"]["pass"].get<bool>());
+  EXPECT_TRUE(j["passivity"]["fail_bands"].is_array());
+  EXPECT_TRUE(j["passivity"]["min_eig"].is_number());
+  EXPECT_DOUBLE_EQ(j["spreads"]["wb"].get<double>(), 10.0);
+  EXPECT_TRUE(j["spreads"]["d_vm"].is_number());
+  EXPECT_TRUE(j["spreads"]["d_cl"].is_number());
+  EXPECT_EQ(j["poles"]["cl"].size(), 2u);
+  EXPECT_EQ(j["poles"]["cl_actual"].size(), 4u);
+  EXPECT_EQ(j["poles"]["cl_actual"][0].size(), 2u);
+}
+
+TEST(AnalyzeCommand, FlagsOverrideTheDefaults) {
+  const nlohmann::json j = nlohmann::json::parse(vmc("analyze --json --wv 31 --wb 5").out);
+  EXPECT_FALSE(j["passivity"]["pass"].get<bool>());
+  EXPECT_EQ(j["passivity"]["fail_bands"].size(), 1u);
+  EXPECT_DOUBLE_EQ(j["spreads"]["wb"].get<double>(), 5.0);
+}
+
+TEST(AnalyzeCommand, ConfigFileIsReadAndFlagsWinOverIt) {
+  const fs::path cfg = scratch("cfg.toml");
+  std::ofstream(cfg) << "wv = 31.0\nwb = 4.0\n";
+  nlohmann::json j = nlohmann::json::parse(vmc("analyze --json --config " + cfg.string()).out);
+  EXPECT_FALSE(j["passivity"]["pass"].get<bool>());
+  EXPECT_DOUBLE_EQ(j["spreads"]["wb"].get<double>(), 4.0);
+  j = nlohmann::json::parse(vmc("analyze --json --config " + cfg.string() + " --wv 5").out);
+  EXPECT_TRUE(j["passivity"]["pass"].get<bool>());
+  fs::remove(cfg);
+}
+
+TEST(AnalyzeCommand, ShippedMimoConfigRuns) {
+  const CommandResult r = vmc(std::string("analyze --json --config ") + VMC_SOURCE_DIR + "/configs/two-joint-leg.toml");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["poles"]["cl"].size(), 4u);  // two joints, two robot states each
+}
+
+TEST(AnalyzeCommand, OutWritesDataAndPlots) {
+  const fs::path out = scratch("out");
+  const CommandResult r = vmc("analyze --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* f : {"analysis.json", "frequency.csv", "impulse.csv", "actuator_bode.png", "actuator_bode.svg",
+                        "virtual_model_bode.png", "closed_loop_bode.png", "small_gain.png", "passivity_phase.png",
+                        "impulse.png", "pole_zero.png", "pole_zero.svg"})
+    EXPECT_GT(fs::file_size(out / f), 0u) << f;
+  EXPECT_EQ(vmc("analyze --out " + out.string()).exit_code, 0) << "re-running into its own output must work";
+  fs::remove_all(out);
+}
+
+struct BadInput {
+  std::string args, field;
+};
+
+class BadInputTest : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(BadInputTest, OneLineErrorExitTwoAndNoOutput) {
+  const fs::path out = scratch("bad");
+  const CommandResult r = vmc(GetParam().args + " --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find(GetParam().field), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_FALSE(fs::exists(out));
+  for (const auto& entry : fs::directory_iterator(out.parent_path()))
+    EXPECT_EQ(entry.path().filename().string().find("." + out.filename().string() + ".partial"), std::string::npos);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cli, BadInputTest,
+    ::testing::Values(BadInput{"analyze --mr -1", "mr = -1"}, BadInput{"analyze --wn 0", "wn = 0"},
+                      BadInput{"analyze --wb -10", "wb = -10"}, BadInput{"analyze --ks nan", "ks"},
+                      BadInput{"analyze --bogus 3", "--bogus"}, BadInput{"analyze --wv abc", "--wv"},
+                      BadInput{"analyze --actuator magic", "magic"},
+                      BadInput{"analyze --actuator sea-physical --mm -0.5", "mm = -0.5"},
+                      BadInput{"locus --param nope", "nope"}, BadInput{"locus --from 10 --to 1", "from"},
+                      BadInput{"locus --param mm", "mm"}));
+
+TEST(Config, MalformedFileNamesTheLine) {
+  const fs::path cfg = scratch("broken.toml");
+  std::ofstream(cfg) << "wv = 5.0\nks = = 3\n";
+  const CommandResult r = vmc("analyze --config " + cfg.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("line 2"), std::string::npos) << r.err;
+  std::ofstream(cfg) << "wv = 5.0\nspring = 3\n";
+  const CommandResult unknown = vmc("analyze --config " + cfg.string());
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_NE(unknown.err.find("spring"), std::string::npos) << unknown.err;
+  std::ofstream(cfg) << "mr = -4.0\n";
+  const CommandResult negative = vmc("analyze --config " + cfg.string());
+  EXPECT_EQ(negative.exit_code, 2);
+  EXPECT_NE(negative.err.find("mr = -4"), std::string::npos) << negative.err;
+  fs::remove(cfg);
+}
+
+TEST(LocusCommand, JsonFollowsTheContract) {
+  const CommandResult r = vmc("locus --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["param"], "wv");
+  EXPECT_DOUBLE_EQ(j["from"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(j["to"].get<double>(), 60.0);
+  ASSERT_EQ(j["rhp_crossings"].size(), 1u);
+  EXPECT_NEAR(j["rhp_crossings"][0].get<double>(), 39.76, 0.01);
+  ASSERT_EQ(j["branches"].size(), 4u);
+  EXPECT_EQ(j["branches"][0][0].size(), 3u);  // [param, re, im]
+}
+
+TEST(LocusCommand, HelpExitsZero) {
+  EXPECT_EQ(vmc("locus --help").exit_code, 0);
+  EXPECT_EQ(vmc("analyze --help").exit_code, 0);
+  EXPECT_EQ(vmc("--help").exit_code, 0);
+}
+
+}  // namespace
