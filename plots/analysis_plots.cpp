@@ -23,8 +23,10 @@ std::vector<double> phaseDeg(const std::vector<double>& w, const std::vector<Com
 std::vector<double> plotGrid(const LinearVmcProblem& p) {
   const std::vector<Complex> roots = characteristicRoots(p);
   FrequencyRange range = defaultSearchRange(roots);
-  range.lo_rad_s *= 10.0;   // plots: one decade around the dynamics is enough to read the asymptotes
-  range.hi_rad_s /= 100.0;
+  // Plots: a decade beyond the dynamics on each side shows the asymptotes; at least the thesis's
+  // 0.1 to 1000 rad/s of Figures 6-3 and 8-1 to 8-3.
+  range.lo_rad_s = std::min(range.lo_rad_s * 10.0, 0.1);
+  range.hi_rad_s = std::max(range.hi_rad_s / 100.0, 1e3);
   return searchGrid(range, roots, 600);
 }
 
@@ -122,7 +124,7 @@ std::vector<Figure> analysisFigures(bool siso, const RealisabilityReport& r) {
                  {{"Impulse responses of CL and CL' (entry 1,1)", "t (s)", "position per impulse (m/(N s))", false, false,
                    {line("impulse.csv", 1, 2, "CL"), line("impulse.csv", 1, 3, "CL'", "lines lw 2 dt 2")}, ""}}};
   Panel pz{"Poles (x) and zeros (o) of CL and CL'", "Re (rad/s)", "Im (rad/s)", false, false, {},
-           "set xzeroaxis\nset yzeroaxis\nset offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05"};
+           "set xzeroaxis\nset yzeroaxis\nset xrange [*:0<*]\nset offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05"};
   const std::pair<const std::vector<Complex>*, Series> roots[] = {
       {&r.cl_poles, line("poles_cl.csv", 1, 2, "poles CL", "points pt 2 ps 2 lw 2")},
       {&r.cl_actual_poles, line("poles_cl_actual.csv", 1, 2, "poles CL'", "points pt 2 ps 2 lw 2 lc rgb 'red'")},

@@ -40,7 +40,8 @@ std::string panelCommands(const Panel& p) {
   g << "set title " << quoted(p.title) << "\nset xlabel " << quoted(p.xlabel) << "\nset ylabel " << quoted(p.ylabel)
     << "\n";
   g << (p.log_x ? "set logscale x\n" : "unset logscale x\n") << (p.log_y ? "set logscale y\n" : "unset logscale y\n");
-  g << "set grid\nset key outside right top\n" << p.extra << "\nplot ";
+  // noenhanced: labels such as lambda_min are plain text, not gnuplot subscripts.
+  g << "set termoption noenhanced\nset grid\nset key outside right top\n" << p.extra << "\nplot ";
   for (size_t i = 0; i < p.series.size(); ++i) {
     const Series& s = p.series[i];
     g << (i ? ", \\\n     " : "") << quoted(s.csv) << " " << s.filter << " skip 1 using " << s.x_column << ":"

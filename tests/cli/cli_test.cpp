@@ -102,6 +102,8 @@ struct BadInput {
   std::string args, field;
 };
 
+void PrintTo(const BadInput& b, std::ostream* os) { *os << "vmc " << b.args; }
+
 class BadInputTest : public ::testing::TestWithParam<BadInput> {};
 
 TEST_P(BadInputTest, OneLineErrorExitTwoAndNoOutput) {
@@ -124,7 +126,12 @@ INSTANTIATE_TEST_SUITE_P(
                       BadInput{"analyze --actuator magic", "magic"},
                       BadInput{"analyze --actuator sea-physical --mm -0.5", "mm = -0.5"},
                       BadInput{"locus --param nope", "nope"}, BadInput{"locus --from 10 --to 1", "from"},
-                      BadInput{"locus --param mm", "mm"}));
+                      BadInput{"locus --param mm", "mm"}),
+    [](const ::testing::TestParamInfo<BadInput>& info) {  // readable names: analyze_mr_1, ...
+      std::string name;
+      for (char c : info.param.args) name += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+      return name + "_" + std::to_string(info.index);
+    });
 
 TEST(Config, MalformedFileNamesTheLine) {
   const fs::path cfg = scratch("broken.toml");

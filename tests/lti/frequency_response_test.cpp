@@ -152,6 +152,29 @@ TEST(FrequencyResponse, EvaluatorOnBlockDiagonalAndTinySystems) {
   EXPECT_EQ((none.at(5.0) - d.cast<Complex>()).norm(), 0.0);
 }
 
+TEST(FrequencyResponse, EvaluatorPivotsPastZeroDiagonal) {
+  // Observable canonical forms are already upper Hessenberg with zeros on the diagonal (except the
+  // last entry), so at w = 0 the first pivot of (jw I - H) is exactly zero: the solve must swap
+  // rows instead of dividing by it. The response there is the DC gain, 2 / 4 = 0.5.
+  const TransferFunction tf(Polynomial{2.0, 1.0}, Polynomial{4.0, 3.0, 2.0, 1.0});
+  const StateSpace sys = StateSpace::fromTransferFunction(tf);
+  const FrequencyResponseEvaluator eval(sys);
+  const Complex dc = eval.at(0.0)(0, 0);
+  EXPECT_TRUE(std::isfinite(dc.real()) && std::isfinite(dc.imag()));
+  EXPECT_LT(relativeError(dc, Complex(0.5, 0.0)), 1e-14);
+  for (double w : {0.0, 0.3, 1.0, 1.7320508075688772, 10.0})  // sqrt(3) is the phase-crossover
+    EXPECT_LT(relativeError(eval.at(w)(0, 0), tf.atFrequency(w)), 1e-13) << "w = " << w;
+
+  // A 2x2 A is its own Hessenberg form; at the real point s = A(0, 0) the first pivot vanishes
+  // while s I - A = [0 -2; -3 -3] is invertible. C (sI - A)^-1 B with B = e1, C = e1^T is
+  // (sI - A)^-1 (0, 0) = -3 / det = -3 / -6 = 0.5.
+  StateSpace two{MatrixXd(2, 2), MatrixXd::Zero(2, 1), MatrixXd::Zero(1, 2), MatrixXd::Zero(1, 1)};
+  two.A << 1.0, 2.0, 3.0, 4.0;
+  two.B(0, 0) = 1.0;
+  two.C(0, 0) = 1.0;
+  EXPECT_LT(relativeError(FrequencyResponseEvaluator(two).atPoint(1.0)(0, 0), Complex(0.5, 0.0)), 1e-14);
+}
+
 TEST(FrequencyResponse, EvaluatorValidatesTheSystem) {
   StateSpace bad{MatrixXd::Zero(2, 2), MatrixXd::Zero(3, 1), MatrixXd::Zero(1, 2), MatrixXd::Zero(1, 1)};
   EXPECT_THROW(FrequencyResponseEvaluator{bad}, std::invalid_argument);
@@ -224,7 +247,7 @@ TEST(FrequencyResponse, BodeOfFirstOrderLag) {
 }
 
 TEST(FrequencyResponse, BodePhaseUnwrapsContinuouslyThroughMinus180) {
-  // 1 / (s + 1)^4: phase -4 atan(w), from ~0 to ~-360 degrees; arg() alone would jump from -180
+  // 1 / (s + 1)^4: |G| = (1 + w^2)^-2 and phase -4 atan(w), from ~0 to ~-360 degrees; arg() alone would jump from -180
   // to +180 where the phase crosses -180 (at w = 1).
   const TransferFunction g(Polynomial{1.0}, Polynomial{1.0, 4.0, 6.0, 4.0, 1.0});
   const std::vector<double> w = logspace(0.01, 1000.0, 300);
@@ -234,7 +257,7 @@ TEST(FrequencyResponse, BodePhaseUnwrapsContinuouslyThroughMinus180) {
     // Closed form to ~1e-12 degrees (round-off in arg and atan); 1e-9 is loose but still exact
     // compared with a 360 degree wrapping error.
     EXPECT_NEAR(b.phase_deg[i], -4.0 * std::atan(w[i]) * kRadToDeg, 1e-9) << "w = " << w[i];
-    EXPECT_NEAR(b.magnitude_db[i], -40.0 * std::log10(std::sqrt(1.0 + w[i] * w[i])), 1e-9) << "w = " << w[i];
+    EXPECT_NEAR(b.magnitude_db[i], -40.0 * std::log10(1.0 + w[i] * w[i]), 1e-9) << "w = " << w[i];
     if (i > 0) {
       EXPECT_LE(b.phase_deg[i], b.phase_deg[i - 1]) << "phase must decrease monotonically";
       EXPECT_LT(b.phase_deg[i - 1] - b.phase_deg[i], 10.0) << "no jumps between neighbours";

@@ -18,7 +18,6 @@ using Eigen::MatrixXcd;
 using Eigen::MatrixXd;
 using lti_test::expectSameRoots;
 using lti_test::randomComplexPoints;
-using lti_test::randomMatrix;
 using lti_test::randomPolynomial;
 using lti_test::randomStableSystem;
 using lti_test::relativeError;
@@ -43,9 +42,12 @@ TEST(StateSpace, FromTransferFunctionReproducesStrictlyProperAndBiproper) {
       EXPECT_EQ(sys.states(), n);
       EXPECT_EQ(sys.inputs(), 1);
       EXPECT_EQ(sys.outputs(), 1);
-      if (num_degree < n) EXPECT_EQ(sys.D(0, 0), 0.0) << "strictly proper must have D = 0";
-      // Biproper: D is the high-frequency gain, the ratio of the leading coefficients.
-      if (num_degree == n) EXPECT_DOUBLE_EQ(sys.D(0, 0), tf.num().leading() / tf.den().leading());
+      if (num_degree < n) {
+        EXPECT_EQ(sys.D(0, 0), 0.0) << "strictly proper must have D = 0";
+      } else {
+        // Biproper: D is the high-frequency gain, the ratio of the leading coefficients.
+        EXPECT_DOUBLE_EQ(sys.D(0, 0), tf.num().leading() / tf.den().leading());
+      }
       for (const Complex& s : randomComplexPoints(rng, 8))
         EXPECT_LT(relativeError(sys.evaluate(s), toMatrix(tf(s))), kRealisationTol)
             << "degree " << n << ", numerator degree " << num_degree << ", s = " << s;

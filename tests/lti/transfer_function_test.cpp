@@ -252,6 +252,21 @@ TEST(TransferFunction, MinimalRealizationCancelsRootsAtZeroAndComplexPairs) {
   EXPECT_NEAR(m.dcGain(), 1.0 / 12.0, 1e-12);
 }
 
+// BUG (library, reported): an exact *repeated* common factor is not cancelled with the default
+// tolerance. The companion-matrix roots of a double root are only accurate to ~sqrt(eps) ~ 1e-8
+// (here the zeros come out as -1 +- 0.94e-8 j and the poles as -1 +- 2.7e-8 j), so each pole/zero
+// distance (~1.7e-8 .. 3.6e-8) exceeds tol = 1e-8 and the function is returned unchanged, with
+// num degree 3 and den degree 4. A critically damped actuator (s + wn)^2 hits exactly this case.
+TEST(TransferFunction, DISABLED_MinimalRealizationCancelsRepeatedCommonFactor) {
+  // (s + 1)^2 (s + 3) / ((s + 1)^2 (s + 2)(s + 4)) = (s + 3) / ((s + 2)(s + 4)).
+  const TransferFunction g(Polynomial::fromRoots({-1.0, -1.0, -3.0}), Polynomial::fromRoots({-1.0, -1.0, -2.0, -4.0}));
+  const TransferFunction m = g.minimalRealization();
+  EXPECT_EQ(m.num().degree(), 1);
+  EXPECT_EQ(m.den().degree(), 2);
+  expectSameRoots(m.poles(), {-2.0, -4.0}, 1e-6, "poles");
+  expectSameRoots(m.zeros(), {-3.0}, 1e-6, "zeros");
+}
+
 TEST(TransferFunction, MinimalRealizationLeavesCoprimeFunctionUnchanged) {
   const TransferFunction g(Polynomial{1.0, 2.0}, Polynomial{3.0, 4.0, 1.0});  // zero -1/2, poles -1, -3
   const TransferFunction m = g.minimalRealization();
