@@ -16,8 +16,15 @@ void checkArguments(double t_end_s, int samples) {
 TimeResponse impulseResponse(const StateSpace& sys, double t_end_s, int samples) {
   checkArguments(t_end_s, samples);
   const double dt = t_end_s / (samples - 1);
-  const Eigen::MatrixXd step = (sys.A * dt).exp();
   TimeResponse r;
+  if (sys.states() == 0) {  // a static gain: only the D delta(t) term, which samples cannot show
+    for (int k = 0; k < samples; ++k) {
+      r.t_s.push_back(k * dt);
+      r.y.push_back(Eigen::MatrixXd::Zero(sys.outputs(), sys.inputs()));
+    }
+    return r;
+  }
+  const Eigen::MatrixXd step = (sys.A * dt).exp();
   Eigen::MatrixXd x = sys.B;  // an impulse puts the state at B instantly
   for (int k = 0; k < samples; ++k) {
     r.t_s.push_back(k * dt);

@@ -38,7 +38,10 @@ class TransferFunction {
   /// Divide numerator and denominator by the denominator's leading coefficient.
   TransferFunction normalized() const;
   /// Cancel pole/zero pairs closer than tol (relative to the root magnitude, absolute near 0).
-  TransferFunction minimalRealization(double tol = 1e-8) const;
+  /// The default 1e-6 is loose on purpose: a double root comes out of the companion matrix only
+  /// to ~sqrt(eps) = 1e-8 (a critically damped actuator has exactly (s + w_n)^2), so a tighter
+  /// tolerance would leave repeated common factors in place.
+  TransferFunction minimalRealization(double tol = 1e-6) const;
 
   TransferFunction inverse() const;
   TransferFunction operator-() const { return {-num_, den_}; }

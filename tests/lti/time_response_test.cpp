@@ -166,11 +166,10 @@ TEST(TimeResponse, StepOfStaticGainIsTheGain) {
   for (const MatrixXd& y : r.y) EXPECT_EQ((y - d).norm(), 0.0);
 }
 
-// BUG (library, reported): impulseResponse of a system with no states (StateSpace::gain) calls
-// Eigen's matrix exponential on a 0x0 matrix, which trips the Eigen assertion "you are using an
-// empty matrix" (abort) in builds without NDEBUG, and is undefined behaviour with NDEBUG. The
-// documented result (C e^{At} B with the D delta left out) is identically zero.
-TEST(TimeResponse, DISABLED_ImpulseOfStaticGainIsZero) {
+// Regression: a system with no states (StateSpace::gain) once reached Eigen's matrix exponential
+// of a 0x0 matrix (an assertion without NDEBUG). The documented result, C e^{At} B with the
+// D delta(t) left out, is identically zero.
+TEST(TimeResponse, ImpulseOfStaticGainIsZero) {
   MatrixXd d(2, 1);
   d << 2.0, -0.5;
   const TimeResponse r = impulseResponse(StateSpace::gain(d), 1.0, 3);

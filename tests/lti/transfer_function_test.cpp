@@ -252,12 +252,11 @@ TEST(TransferFunction, MinimalRealizationCancelsRootsAtZeroAndComplexPairs) {
   EXPECT_NEAR(m.dcGain(), 1.0 / 12.0, 1e-12);
 }
 
-// BUG (library, reported): an exact *repeated* common factor is not cancelled with the default
-// tolerance. The companion-matrix roots of a double root are only accurate to ~sqrt(eps) ~ 1e-8
-// (here the zeros come out as -1 +- 0.94e-8 j and the poles as -1 +- 2.7e-8 j), so each pole/zero
-// distance (~1.7e-8 .. 3.6e-8) exceeds tol = 1e-8 and the function is returned unchanged, with
-// num degree 3 and den degree 4. A critically damped actuator (s + wn)^2 hits exactly this case.
-TEST(TransferFunction, DISABLED_MinimalRealizationCancelsRepeatedCommonFactor) {
+// Regression: an exact *repeated* common factor must cancel at the default tolerance. The
+// companion-matrix roots of a double root are only accurate to ~sqrt(eps) ~ 1e-8 (here about
+// -1 +- 1e-8 j for both poles and zeros), which a 1e-8 tolerance once missed. A critically damped
+// actuator (s + wn)^2 hits exactly this case.
+TEST(TransferFunction, MinimalRealizationCancelsRepeatedCommonFactor) {
   // (s + 1)^2 (s + 3) / ((s + 1)^2 (s + 2)(s + 4)) = (s + 3) / ((s + 2)(s + 4)).
   const TransferFunction g(Polynomial::fromRoots({-1.0, -1.0, -3.0}), Polynomial::fromRoots({-1.0, -1.0, -2.0, -4.0}));
   const TransferFunction m = g.minimalRealization();
