@@ -41,6 +41,18 @@ add_library(vmc_analysis
 target_include_directories(vmc_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vmc_analysis PUBLIC Eigen3::Eigen)
 
+# The virtual model language (thesis chapters 2-3, 5, 6.1) and the mechanisms written in it.
+file(GLOB VMC_MECHANISM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/models/mechanisms/*.cpp)
+add_library(vmc_virtual_models
+  virtual_models/serial_chain.cpp
+  virtual_models/parallel_distribution.cpp
+  virtual_models/components.cpp
+  virtual_models/saturation.cpp
+  ${VMC_MECHANISM_SOURCES}
+)
+target_include_directories(vmc_virtual_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vmc_virtual_models PUBLIC vmc_analysis)
+
 # Plots (gnuplot-iostream) and reports (tables, JSON, CSV).
 add_library(vmc_output
   plots/plot_writer.cpp
@@ -49,14 +61,12 @@ add_library(vmc_output
   reports/output_directory.cpp
 )
 target_include_directories(vmc_output PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(vmc_output PUBLIC vmc_analysis nlohmann_json::nlohmann_json Boost::iostreams Boost::filesystem Boost::system)
+target_link_libraries(vmc_output PUBLIC vmc_analysis vmc_virtual_models nlohmann_json::nlohmann_json Boost::iostreams Boost::filesystem Boost::system)
 
 # Command-line front end.
-add_library(vmc_cli_lib
-  cli/problem_config.cpp
-  cli/analyze_command.cpp
-  cli/locus_command.cpp
-)
+file(GLOB VMC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+list(REMOVE_ITEM VMC_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
+add_library(vmc_cli_lib ${VMC_CLI_SOURCES})
 target_include_directories(vmc_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vmc_cli_lib PUBLIC vmc_output CLI11::CLI11 tomlplusplus::tomlplusplus)
 add_executable(vmc cli/main.cpp)

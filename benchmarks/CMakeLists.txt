@@ -1,3 +1,4 @@
 find_package(benchmark REQUIRED)
-add_executable(vmc_benchmarks frequency_response_benchmark.cpp locus_benchmark.cpp)
-target_link_libraries(vmc_benchmarks PRIVATE vmc_analysis benchmark::benchmark_main)
+file(GLOB VMC_BENCHMARK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(vmc_benchmarks ${VMC_BENCHMARK_SOURCES})
+target_link_libraries(vmc_benchmarks PRIVATE vmc_analysis vmc_virtual_models benchmark::benchmark_main)

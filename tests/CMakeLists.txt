@@ -8,6 +8,8 @@ file(GLOB VMC_TEST_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/realisability/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/loci/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/reports/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/virtual_models/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/mechanisms/*.cpp
 )
 add_executable(vmc_tests ${VMC_TEST_SOURCES})
 target_link_libraries(vmc_tests PRIVATE vmc_cli_lib GTest::gtest_main)
