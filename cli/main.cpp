@@ -5,7 +5,9 @@
 #include <vector>
 
 #include "cli/analyze_command.hpp"
+#include "cli/forces_dual_leg_command.hpp"
 #include "cli/locus_command.hpp"
+#include "cli/saturation_command.hpp"
 #include "models/parameter_error.hpp"
 
 int main(int argc, char** argv) {
@@ -15,6 +17,13 @@ int main(int argc, char** argv) {
   std::vector<std::unique_ptr<vmc::cli::Command>> commands;
   commands.push_back(std::make_unique<vmc::cli::AnalyzeCommand>(app));
   commands.push_back(std::make_unique<vmc::cli::LocusCommand>(app));
+  CLI::App* forces = app.add_subcommand(
+      "forces", "Virtual forces to joint torques for the worked mechanisms (thesis ch. 2-3, Zhang 2016)");
+  forces->require_subcommand(1);
+  commands.push_back(std::make_unique<vmc::cli::DualLegCommand>(*forces));
+  CLI::App* saturation = app.add_subcommand("saturation", "Static virtual actuator saturation (thesis 6.1)");
+  saturation->require_subcommand(1);
+  commands.push_back(std::make_unique<vmc::cli::SaturationSingleLegCommand>(*saturation));
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -27,7 +36,9 @@ int main(int argc, char** argv) {
   }
   for (const auto& command : commands) {
     if (!command->selected()) continue;
-    const std::string name = command->app()->get_name();
+    std::string name = command->app()->get_name();  // "forces dual-leg" for nested commands
+    for (const CLI::App* a = command->app()->get_parent(); a && a->get_parent(); a = a->get_parent())
+      name = a->get_name() + " " + name;
     try {
       return command->run();
     } catch (const vmc::ParameterError& e) {

@@ -48,9 +48,10 @@ Conditioning conditioning(const Eigen::MatrixXd& map, double rel_tol = 1e-9);
 /// configuration in the mechanism's terms ("left knee fully extended"), never a bare NaN.
 class SingularConfiguration : public std::domain_error {
  public:
-  SingularConfiguration(const std::string& name, double sigma_ratio)
-      : std::domain_error("singular configuration: " + name + " (sigma_min/sigma_max = " + std::to_string(sigma_ratio) +
-                          ")"),
+  /// sigma_ratio < 0: not reported (the singularity was detected in closed form).
+  explicit SingularConfiguration(const std::string& name, double sigma_ratio = -1.0)
+      : std::domain_error("singular configuration: " + name +
+                          (sigma_ratio >= 0.0 ? " (sigma_min/sigma_max = " + std::to_string(sigma_ratio) + ")" : "")),
         name_(name) {}
   const std::string& name() const { return name_; }
 

@@ -171,3 +171,57 @@ TEST(LocusCommand, HelpExitsZero) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(ForcesDualLeg, JsonContractAndNegativeValuesInEqualsForm) {
+  const CommandResult r = vmc("forces dual-leg --L1 0.3 --L2 0.3 --joints=-0.3,0.9,0.2,0.25,0.7,-0.4 --wrench=3,98.1,-1.5 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["leg_forces"].size(), 6u);
+  ASSERT_EQ(j["torques"].size(), 4u);
+  // Sum of the leg forces is the wrench (3.10); equal hip torques (3.13).
+  EXPECT_NEAR(j["leg_forces"][0].get<double>() + j["leg_forces"][3].get<double>(), 3.0, 1e-9);
+  EXPECT_NEAR(j["leg_forces"][1].get<double>() + j["leg_forces"][4].get<double>(), 98.1, 1e-9);
+  EXPECT_NEAR(j["torques"][1].get<double>(), j["torques"][3].get<double>(), 1e-12);
+  EXPECT_FALSE(j["singular"].get<bool>());
+}
+
+TEST(ForcesDualLeg, SingularAndMalformedInputExitTwo) {
+  CommandResult r = vmc("forces dual-leg --joints=0,0,0,0,0,0 --wrench=0,1,0");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("collinear"), std::string::npos) << r.err;
+  EXPECT_EQ(lines(r.err), 1);
+  r = vmc("forces dual-leg --joints=0,0.5,0 --wrench=0,1,0");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("joints"), std::string::npos) << r.err;
+  r = vmc("forces dual-leg --L1 -0.3 --joints=0,0.5,0,0.1,0.5,0 --wrench=0,1,0");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("L1 = -0.3"), std::string::npos) << r.err;
+  // A straight knee is computable: flagged in the JSON, never NaN.
+  r = vmc("forces dual-leg --joints=-0.3,0,0.3,0.25,0.7,-0.4 --wrench=0,100,0 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["singular"].get<bool>());
+  for (const auto& t : j["torques"]) EXPECT_TRUE(t.is_number());
+}
+
+TEST(SaturationSingleLeg, LargestVerticalForceMatchesClosedForm) {
+  // Hip above the foot with L1 = L2 = L: the vertical force loads only the knee,
+  // tau_k = L sin(k/2) f_z, so f_z max = 18 / (L sin(k/2)).
+  const double knee = 0.8, l = 0.3, ankle = -knee / 2.0;
+  const CommandResult r = vmc("saturation single-leg --json --joints=" + std::to_string(ankle) + "," +
+                              std::to_string(knee) + ",0.1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["largest_force"].get<double>(), 18.0 / (l * std::sin(knee / 2.0)), 1e-6);
+  EXPECT_EQ(j["vertices"].size(), 4u);
+  const fs::path out = scratch("sat");
+  ASSERT_EQ(vmc("saturation single-leg --out " + out.string()).exit_code, 0);
+  EXPECT_GT(fs::file_size(out / "vertical_force_limit.png"), 0u);
+  EXPECT_GT(fs::file_size(out / "vertical_force_limit.csv"), 0u);
+  fs::remove_all(out);
+  EXPECT_EQ(vmc("saturation single-leg --tau-max=-1,12").exit_code, 2);
+}
+
+}  // namespace
