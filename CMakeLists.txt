@@ -48,6 +48,7 @@ add_library(vmc_virtual_models
   virtual_models/parallel_distribution.cpp
   virtual_models/components.cpp
   virtual_models/saturation.cpp
+  virtual_models/component_torques.cpp
   ${VMC_MECHANISM_SOURCES}
 )
 target_include_directories(vmc_virtual_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

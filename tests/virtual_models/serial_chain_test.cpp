@@ -96,3 +96,33 @@ TEST(Saturation, LargestForceAlongADirectionAndVertices) {
 
 }  // namespace
 }  // namespace vmc
+
+#include "models/mechanisms/planar_legs.hpp"
+#include "virtual_models/component_torques.hpp"
+
+namespace vmc {
+namespace {
+
+TEST(ComponentTorques, SpringDamperOnTheSingleLegDoesTheWorkItsEnergyLoses) {
+  // Power balance of chapter 5 with ideal actuators: the joint power tau^T Theta_dot delivered to
+  // the robot equals -(dV/dt of the spring) - (damper dissipation), the spring's V measured along
+  // the motion by finite differences.
+  const PlanarLegGeometry g{0.3, 0.3};
+  const Eigen::Matrix3d k = Eigen::Vector3d(800.0, 1200.0, 40.0).asDiagonal();
+  const Eigen::Matrix3d b = Eigen::Vector3d(20.0, 30.0, 1.0).asDiagonal();
+  const SpringDamper sd(k, b, SetPoint::constant(Eigen::Vector3d(0.02, 0.5, 0.1)));
+  const Eigen::Vector3d q(-0.3, 0.8, 0.1), qd(0.4, -1.1, 0.6);
+  const ComponentEvaluation e = evaluateComponent(singleLegChain(g, q), sd, qd, 0.0);
+  const double h = 1e-6;
+  const auto energy_at = [&](double s) {
+    const SerialChain c = singleLegChain(g, q + s * qd);
+    return sd.storedEnergy(c.R_OA * c.X, 0.0);
+  };
+  const double dv_dt = (energy_at(h) - energy_at(-h)) / (2 * h);
+  EXPECT_NEAR(e.torques.dot(qd), -dv_dt - e.dissipated_power_W, 1e-6 * (std::abs(dv_dt) + e.dissipated_power_W));
+  EXPECT_THROW(evaluateComponent(singleLegChain(g, q), ConstantForce(Eigen::Vector2d(1, 0)), qd, 0.0),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace vmc
