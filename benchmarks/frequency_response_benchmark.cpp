@@ -83,9 +83,20 @@ void SingularValues12x12(benchmark::State& state) {
   std::vector<Eigen::MatrixXcd> responses;
   for (double w : grid()) responses.push_back(eval.at(w));
   for (auto _ : state)
-    for (const auto& r : responses) benchmark::DoNotOptimize(maxSingularValue(r));
+    for (const auto& r : responses) benchmark::DoNotOptimize(singularValues(r));
   state.SetItemsProcessed(state.iterations() * grid().size());
 }
 BENCHMARK(SingularValues12x12)->Unit(benchmark::kMillisecond);
+
+void MaxSingularValue12x12(benchmark::State& state) {
+  const StateSpace sys = randomStableMimo(24, 12, 3);
+  const FrequencyResponseEvaluator eval(sys);
+  std::vector<Eigen::MatrixXcd> responses;
+  for (double w : grid()) responses.push_back(eval.at(w));
+  for (auto _ : state)
+    for (const auto& r : responses) benchmark::DoNotOptimize(maxSingularValue(r));
+  state.SetItemsProcessed(state.iterations() * grid().size());
+}
+BENCHMARK(MaxSingularValue12x12)->Unit(benchmark::kMillisecond);
 
 }  // namespace

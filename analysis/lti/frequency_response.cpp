@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <algorithm>
+
 #include <Eigen/Eigenvalues>
 
 namespace vmc {
@@ -75,7 +77,14 @@ Eigen::VectorXd singularValues(const Eigen::MatrixXcd& m) {
   return Eigen::JacobiSVD<Eigen::MatrixXcd>(m).singularValues();
 }
 
-double maxSingularValue(const Eigen::MatrixXcd& m) { return singularValues(m)(0); }
+double maxSingularValue(const Eigen::MatrixXcd& m) {
+  if (m.size() == 1) return std::abs(m(0, 0));
+  // sqrt(lambda_max(M^H M)): the largest singular value keeps full relative accuracy this way
+  // (only small ones lose it), and a Hermitian eigensolver is ~10x cheaper than a Jacobi SVD.
+  const Eigen::MatrixXcd gram = m.rows() >= m.cols() ? Eigen::MatrixXcd(m.adjoint() * m) : Eigen::MatrixXcd(m * m.adjoint());
+  const double top = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd>(gram, Eigen::EigenvaluesOnly).eigenvalues().maxCoeff();
+  return std::sqrt(std::max(top, 0.0));
+}
 
 double minSingularValue(const Eigen::MatrixXcd& m) {
   const Eigen::VectorXd sv = singularValues(m);

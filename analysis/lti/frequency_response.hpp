@@ -39,6 +39,7 @@ std::vector<Complex> frequencyResponse(const TransferFunction& tf, const std::ve
 
 /// Singular values, largest first.
 Eigen::VectorXd singularValues(const Eigen::MatrixXcd& m);
+/// Via the Hermitian eigenvalues of M^H M: accurate for the largest value, ~10x faster than an SVD.
 double maxSingularValue(const Eigen::MatrixXcd& m);
 double minSingularValue(const Eigen::MatrixXcd& m);
 

@@ -27,7 +27,7 @@ double hermitianPartMinEigenvalue(const LinearVmcProblem& p, double w) {
 
 double normalizedHermitianMinEigenvalue(const LinearVmcProblem& p, double w) {
   const Eigen::MatrixXcd y = portAdmittance(p, Complex(0.0, w));
-  const double size = 2.0 * singularValues(y)(0);
+  const double size = 2.0 * maxSingularValue(y);
   return size > 0.0 ? hermitianPartMinEigenvalue(p, w) / size : 0.0;
 }
 
