@@ -6,6 +6,7 @@
 
 #include "cli/analyze_command.hpp"
 #include "cli/forces_dual_leg_command.hpp"
+#include "cli/forces_trot_support_command.hpp"
 #include "cli/locus_command.hpp"
 #include "cli/saturation_command.hpp"
 #include "models/parameter_error.hpp"
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
       "forces", "Virtual forces to joint torques for the worked mechanisms (thesis ch. 2-3, Zhang 2016)");
   forces->require_subcommand(1);
   commands.push_back(std::make_unique<vmc::cli::DualLegCommand>(*forces));
+  commands.push_back(std::make_unique<vmc::cli::TrotSupportCommand>(*forces));
   CLI::App* saturation = app.add_subcommand("saturation", "Static virtual actuator saturation (thesis 6.1)");
   saturation->require_subcommand(1);
   commands.push_back(std::make_unique<vmc::cli::SaturationSingleLegCommand>(*saturation));

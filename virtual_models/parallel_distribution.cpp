@@ -14,11 +14,11 @@ namespace {
 
 /// The components of path i not in its CFS, in increasing order.
 std::vector<int> freeComponents(const ParallelPath& path, int n) {
+  std::vector<bool> constrained(n, false);
+  for (int k : path.constrained_components) constrained[k] = true;
   std::vector<int> free;
   for (int k = 0; k < n; ++k)
-    if (std::find(path.constrained_components.begin(), path.constrained_components.end(), k) ==
-        path.constrained_components.end())
-      free.push_back(k);
+    if (!constrained[k]) free.push_back(k);
   return free;
 }
 
@@ -31,10 +31,11 @@ std::vector<int> unconstrainedToFull(const ParallelProblem& problem) {
 }
 
 std::vector<int> independentIndices(const ParallelProblem& problem) {
+  std::vector<bool> is_dependent(problem.unconstrainedCount(), false);
+  for (int j : problem.design.dependent) is_dependent[j] = true;
   std::vector<int> indep;
   for (int j = 0; j < problem.unconstrainedCount(); ++j)
-    if (std::find(problem.design.dependent.begin(), problem.design.dependent.end(), j) == problem.design.dependent.end())
-      indep.push_back(j);
+    if (!is_dependent[j]) indep.push_back(j);
   return indep;
 }
 
@@ -46,8 +47,10 @@ MatrixXd constrainedFromFree(const ParallelPath& path, int n) {
   MatrixXd nb(l, l), na(l, static_cast<int>(free.size()));
   for (int j = 0; j < l; ++j) nb.col(j) = path.natural.col(path.constrained_components[j]);
   for (size_t j = 0; j < free.size(); ++j) na.col(j) = path.natural.col(free[j]);
+  // Natural constraints N f = 0 are unchanged by scaling a row, so the test must be scale-free:
+  // the reciprocal condition number, not the determinant.
   const auto lu = nb.partialPivLu();
-  if (std::abs(lu.determinant()) <= 1e-12 * std::pow(std::max(1.0, nb.norm()), l))
+  if (!(lu.rcond() > 1e-12))
     throw std::domain_error("partitioned distribution: the natural-constraint block N^b of the chosen CFS is singular");
   return -lu.solve(na);
 }
@@ -194,10 +197,12 @@ VectorXd distributePseudoInverse(const ParallelProblem& problem, const VectorXd&
   splitSumMap(problem, a_free, a_dep);
   // [A^m - A^{r2} B^1, A^{r1} - A^{r2} B^2] [f^m; f^{r1}] = F - A^{r2} c   (2.22)
   const MatrixXd a = a_free - a_dep * problem.design.B;
-  const MatrixXd gram = a * a.transpose();
-  const auto lu = gram.partialPivLu();
-  if (lu.rcond() < 1e-13) throw std::domain_error("pseudo-inverse distribution: A A^T is singular (F not reachable)");
-  const VectorXd f_free = a.transpose() * lu.solve(F - a_dep * problem.design.c);  // A^+ = A^T (A A^T)^-1 (2.23)
+  // The minimum-norm solution A^+ b with A^+ = A^T (A A^T)^-1 (2.23), computed by a complete
+  // orthogonal decomposition of A instead: the same solution, without squaring cond(A) as forming
+  // A A^T would.
+  const Eigen::CompleteOrthogonalDecomposition<MatrixXd> cod(a);
+  if (cod.rank() < problem.n) throw std::domain_error("pseudo-inverse distribution: A has rank < n (F not reachable)");
+  const VectorXd f_free = cod.solve(F - a_dep * problem.design.c);
   return assemble(problem, unconstrainedFromIndependent(problem, f_free));
 }
 

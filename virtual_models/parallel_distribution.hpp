@@ -13,7 +13,8 @@
 //  (b) distributePartitioned:   MFS / RFS / CFS of 2.14-2.19: p l x l solves and one n x n solve,
 //                               O(p l^3 + n^3) (plus O(n^2 r) to form A^m - A^r B).
 //  (c) distributePseudoInverse: fewer design constraints (s < r), 2.20-2.23: the minimum-norm
-//                               solution through A^+ = A^T (A A^T)^-1.
+//                               solution A^+ b (computed by complete orthogonal decomposition,
+//                               not by forming A A^T, which would square the condition number).
 
 #include <vector>
 

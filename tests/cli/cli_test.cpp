@@ -225,3 +225,29 @@ TEST(SaturationSingleLeg, LargestVerticalForceMatchesClosedForm) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(ForcesTrotSupport, JsonContractEqualsFormAndDeterminantIdentity) {
+  const CommandResult r = vmc(
+      "forces trot-support --legs FL,HR --joints=0.05,-0.6,1.1,-0.04,-0.4,0.9 --wrench=10,-20,1,-2,0.5 "
+      "--pitch=-0.05 --mass 100 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["feet"].size(), 6u);
+  ASSERT_EQ(j["ground_forces"].size(), 6u);
+  ASSERT_EQ(j["torques"].size(), 6u);
+  const auto f = [&j](int i) { return j["feet"][i].get<double>(); };
+  // det Q = 2 (y_F - y_H)(x_H z_F - x_F z_H) (Zhang 2016, below eq 17)
+  EXPECT_NEAR(j["det_Q"].get<double>(), 2.0 * (f(1) - f(4)) * (f(3) * f(2) - f(0) * f(5)), 1e-9);
+  // Constraint 16: equal lateral ground forces.
+  EXPECT_NEAR(j["ground_forces"][1].get<double>(), j["ground_forces"][4].get<double>(), 1e-9);
+}
+
+TEST(ForcesTrotSupport, BadInputExitsTwo) {
+  EXPECT_EQ(vmc("forces trot-support --legs FL,FR").exit_code, 2);
+  EXPECT_EQ(vmc("forces trot-support --mass=-5").exit_code, 2);
+  EXPECT_EQ(vmc("forces trot-support --joints=0,0,0").exit_code, 2);
+}
+
+}  // namespace
