@@ -12,5 +12,11 @@ for wv in 5 10 25; do   # Figures 8-1, 8-2, 8-3: w_v = w_n/6, w_n/3, 5 w_n/6
 done
 echo "== vmc locus (Figure 8-4: w_v from 1 to 60 rad/s)"
 build/vmc locus --out "$out/locus-wv"
+echo "== vmc saturation single-leg (section 6.1: largest vertical force against knee angle)"
+build/vmc saturation single-leg --out results/saturation-single-leg
+echo "== vmc forces dual-leg and trot-support (chapter 3, Zhang 2016) on example configurations"
+build/vmc forces dual-leg --joints=-0.3,0.9,0.2,0.25,0.7,-0.4 --wrench=0,98.1,0
+build/vmc forces trot-support
 echo
+echo "main: saturation plot in $(pwd)/results/saturation-single-leg"
 echo "main: results and plots (CSV, PNG, SVG, gnuplot scripts) are in $(pwd)/$out"

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "models/mechanisms/planar_legs.hpp"
+#include "tests/mechanisms/printed_dual_leg.hpp"
 
 namespace vmc {
 namespace {
@@ -63,20 +64,11 @@ TEST(SingleLeg, StraightKneeIsNamedAndHipAtFootLevelThrows) {
   EXPECT_THROW(limpAnkleMap(g, Eigen::Vector3d(M_PI / 2, 0.0, 0.0)), SingularConfiguration);
 }
 
-/// Eq 3.15 as printed, with A..D of eq 3.9 and E of 3.16.
+/// Eq 3.15 as printed, at a configuration.
 Eigen::Matrix<double, 6, 3> printedEq315(const PlanarLegGeometry& g, const Eigen::Matrix<double, 6, 1>& q) {
   const double l1 = g.tibia_m, l2 = g.femur_m;
-  const double A = -l1 * std::cos(q(0)) - l2 * std::cos(q(0) + q(1)), B = -l1 * std::sin(q(0)) - l2 * std::sin(q(0) + q(1));
-  const double C = -l1 * std::cos(q(3)) - l2 * std::cos(q(3) + q(4)), D = -l1 * std::sin(q(3)) - l2 * std::sin(q(3) + q(4));
-  const double E = C * B - A * D;
-  Eigen::Matrix<double, 6, 3> m;
-  m << C * B / E, D * B / E, -(B + D) / (2 * E),  //
-      -C * A / E, -A * D / E, (C + A) / (2 * E),  //
-      0, 0, 0.5,                                  //
-      -A * D / E, -D * B / E, (B + D) / (2 * E),  //
-      C * A / E, C * B / E, -(C + A) / (2 * E),   //
-      0, 0, 0.5;
-  return m;
+  return testing::printedEq315(-l1 * std::cos(q(0)) - l2 * std::cos(q(0) + q(1)), -l1 * std::sin(q(0)) - l2 * std::sin(q(0) + q(1)),
+                               -l1 * std::cos(q(3)) - l2 * std::cos(q(3) + q(4)), -l1 * std::sin(q(3)) - l2 * std::sin(q(3) + q(4)));
 }
 
 TEST(DualLeg, SplitSatisfiesEveryConstraintAndMatchesEq315) {

@@ -10,6 +10,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "tests/mechanisms/printed_dual_leg.hpp"
 #include "virtual_models/parallel_distribution.hpp"
 
 namespace vmc {
@@ -152,19 +153,6 @@ ParallelProblem dualLegProblem(const DualLeg& g) {
   return pr;
 }
 
-/// The 6 x 3 matrix of eq 3.15 as printed.
-MatrixXd printedEq315(const DualLeg& g) {
-  const double A = g.A, B = g.B, C = g.C, D = g.D, E = C * B - A * D;  // 3.16
-  MatrixXd m(6, 3);
-  m << C * B / E, D * B / E, -(B + D) / (2 * E),  //
-      -C * A / E, -A * D / E, (C + A) / (2 * E),  //
-      0, 0, 0.5,                                  //
-      -A * D / E, -D * B / E, (B + D) / (2 * E),  //
-      C * A / E, C * B / E, -(C + A) / (2 * E),   //
-      0, 0, 0.5;
-  return m;
-}
-
 TEST(ParallelDistribution, DualLegMatchesPrintedEq315AndItsConstraints) {
   // 3.15 turned out to be correct: the solver's forces equal it and both satisfy 3.10-3.13.
   std::mt19937 rng(15);
@@ -177,7 +165,7 @@ TEST(ParallelDistribution, DualLegMatchesPrintedEq315AndItsConstraints) {
     if (std::abs(g.D) < 0.05 || std::abs(g.C * g.B - g.A * g.D) < 0.05) continue;
     const ParallelProblem pr = dualLegProblem(g);
     const VectorXd F = vec({10.0 * u(rng), 100.0 + 10.0 * u(rng), 5.0 * u(rng)});
-    const VectorXd expected = printedEq315(g) * F;
+    const VectorXd expected = testing::printedEq315(g.A, g.B, g.C, g.D) * F;
     // The printed solution satisfies the constraints 3.10-3.13 ...
     EXPECT_NEAR(expected(0) + expected(3), F(0), 1e-10);
     EXPECT_NEAR(expected(1) + expected(4), F(1), 1e-10);
