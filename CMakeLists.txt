@@ -54,15 +54,32 @@ add_library(vmc_virtual_models
 target_include_directories(vmc_virtual_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vmc_virtual_models PUBLIC vmc_analysis)
 
+# Parameter sweeps (threads, and MPI ranks when OpenMPI is installed).
+find_package(MPI COMPONENTS CXX)
+add_library(vmc_sweeps
+  sweeps/sweep_spec.cpp
+  sweeps/analyze_job.cpp
+  sweeps/sweep_runner.cpp
+  sweeps/process_group.cpp
+)
+target_include_directories(vmc_sweeps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+find_package(Threads REQUIRED)
+target_link_libraries(vmc_sweeps PUBLIC vmc_analysis tomlplusplus::tomlplusplus CLI11::CLI11 Threads::Threads)
+if(MPI_CXX_FOUND)
+  target_link_libraries(vmc_sweeps PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(vmc_sweeps PRIVATE VMC_WITH_MPI)
+endif()
+
 # Plots (gnuplot-iostream) and reports (tables, JSON, CSV).
 add_library(vmc_output
   plots/plot_writer.cpp
   plots/analysis_plots.cpp
+  plots/sweep_maps.cpp
   reports/analysis_report.cpp
   reports/output_directory.cpp
 )
 target_include_directories(vmc_output PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(vmc_output PUBLIC vmc_analysis vmc_virtual_models nlohmann_json::nlohmann_json Boost::iostreams Boost::filesystem Boost::system)
+target_link_libraries(vmc_output PUBLIC vmc_analysis vmc_virtual_models vmc_sweeps nlohmann_json::nlohmann_json Boost::iostreams Boost::filesystem Boost::system)
 
 # Command-line front end.
 file(GLOB VMC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)

@@ -75,6 +75,10 @@ ProblemConfig ProblemConfig::defaults() {
   return c;
 }
 
+namespace {
+void mergeTable(ProblemConfig& config, const toml::table& root, const std::string& path);
+}
+
 void ProblemConfig::mergeFile(const std::string& path) {
   toml::table root;
   try {
@@ -84,6 +88,24 @@ void ProblemConfig::mergeFile(const std::string& path) {
     throw ParameterError("config " + path, "malformed TOML at line " + std::to_string(where.line) + ", column " +
                                                std::to_string(where.column) + ": " + std::string(e.description()));
   }
+  mergeTable(*this, root, path);
+}
+
+void ProblemConfig::mergeText(const std::string& text, const std::string& source) {
+  toml::table root;
+  try {
+    root = toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    throw ParameterError(source, "malformed TOML: " + std::string(e.description()));
+  }
+  mergeTable(*this, root, source);
+}
+
+namespace {
+void mergeTable(ProblemConfig& config, const toml::table& root, const std::string& path) {
+  std::map<std::string, double>& values = config.values;
+  std::string& actuator = config.actuator;
+  std::optional<MimoMatrices>& mimo = config.mimo;
   std::map<std::string, const ScalarParameter*> known;
   for (const ScalarParameter& p : scalarParameters()) known[p.key] = &p;
   std::optional<MimoMatrices> matrices;
@@ -123,6 +145,7 @@ void ProblemConfig::mergeFile(const std::string& path) {
   }
   if (matrices) mimo = matrices;
 }
+}  // namespace
 
 bool ProblemConfig::affectsProblem(const std::string& key) const {
   if (!values.count(key)) return false;

@@ -39,6 +39,8 @@ struct ProblemConfig {
   static ProblemConfig defaults();
   /// Reads a TOML file (see configs/ for examples); throws ConfigError naming the key and value.
   void mergeFile(const std::string& path);
+  /// The same for TOML text already in memory (e.g. a table of a sweep spec); source names it in errors.
+  void mergeText(const std::string& toml_text, const std::string& source);
   /// Builds and validates the problem; throws ParameterError.
   LinearVmcProblem build() const;
   /// True where the key changes the problem as built from this config (false: wv with MIMO matrices).

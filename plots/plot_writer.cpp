@@ -52,9 +52,10 @@ std::string panelCommands(const Panel& p) {
 }
 
 std::string figureScript(const Figure& f) {
-  const int height = 330 * static_cast<int>(f.panels.size()) + 40;
+  const int height = f.script.empty() ? 330 * static_cast<int>(f.panels.size()) + 40 : 700;
   std::ostringstream body;
   body << "set datafile separator ','\n";
+  if (!f.script.empty()) body << "reset\nset datafile separator ','\nset termoption noenhanced\n" << f.script << "\n";
   if (f.panels.size() > 1) body << "set multiplot layout " << f.panels.size() << ",1\n";
   for (const Panel& p : f.panels) body << "reset\nset datafile separator ','\n" << panelCommands(p);
   if (f.panels.size() > 1) body << "unset multiplot\n";

@@ -11,6 +11,7 @@ packages=(
   libgnuplot-iostream-dev libboost-iostreams-dev libboost-filesystem-dev libboost-system-dev
   gnuplot-nox fonts-dejavu-core # plots: pngcairo and svg terminals, a font for their text
   libgtest-dev libbenchmark-dev # tests and benchmarks
+  libopenmpi-dev openmpi-bin    # distributed sweeps (mpirun)
 )
 
 missing=()

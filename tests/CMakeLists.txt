@@ -10,6 +10,7 @@ file(GLOB VMC_TEST_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/reports/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/virtual_models/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/mechanisms/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/sweeps/*.cpp
 )
 add_executable(vmc_tests ${VMC_TEST_SOURCES})
 target_link_libraries(vmc_tests PRIVATE vmc_cli_lib GTest::gtest_main)
@@ -22,3 +23,15 @@ target_compile_definitions(vmc_cli_tests PRIVATE VMC_BINARY="$<TARGET_FILE:vmc>"
                                                   VMC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(vmc_cli_tests vmc)
 gtest_discover_tests(vmc_cli_tests DISCOVERY_TIMEOUT 60)
+
+find_program(VMC_MPIRUN_EXECUTABLE mpirun)
+if(NOT VMC_MPIRUN_EXECUTABLE)
+  set(VMC_MPIRUN_EXECUTABLE "")
+endif()
+add_executable(vmc_sweep_cli_tests cli/sweep_cli_test.cpp)
+target_link_libraries(vmc_sweep_cli_tests PRIVATE GTest::gtest_main)
+target_compile_definitions(vmc_sweep_cli_tests PRIVATE VMC_BINARY="$<TARGET_FILE:vmc>"
+                                                        VMC_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                                        VMC_MPIRUN="${VMC_MPIRUN_EXECUTABLE}")
+add_dependencies(vmc_sweep_cli_tests vmc)
+gtest_discover_tests(vmc_sweep_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

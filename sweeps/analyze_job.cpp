@@ -1,0 +1,57 @@
+#include "sweeps/analyze_job.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "analysis/realisability/closed_loop.hpp"
+#include "analysis/realisability/passivity.hpp"
+#include "analysis/realisability/small_gain.hpp"
+#include "analysis/realisability/spreads.hpp"
+
+namespace vmc {
+
+const std::vector<std::string>& analyzeOutputNames() {
+  static const std::vector<std::string> names = {"small_gain_margin", "small_gain_pass", "passivity_pass",
+                                                 "passivity_min_eig", "passivity_fail_lo", "d_vm",
+                                                 "d_cl",              "cl_max_re",         "stable"};
+  return names;
+}
+
+std::vector<double> evaluateAnalyzeOutputs(const cli::ProblemConfig& config, const std::vector<std::string>& outputs) {
+  const LinearVmcProblem problem = config.build();
+  const auto wants = [&outputs](std::initializer_list<const char*> names) {
+    for (const char* n : names)
+      if (std::find(outputs.begin(), outputs.end(), n) != outputs.end()) return true;
+    return false;
+  };
+  std::map<std::string, double> v;
+  if (wants({"small_gain_margin", "small_gain_pass"})) {
+    const SmallGainResult sg = smallGainTest(problem);
+    v["small_gain_margin"] = sg.margin;
+    v["small_gain_pass"] = sg.pass ? 1.0 : 0.0;
+  }
+  if (wants({"passivity_pass", "passivity_min_eig", "passivity_fail_lo"})) {
+    const PassivityResult pa = passivityTest(problem, config["wenv"]);
+    v["passivity_pass"] = pa.pass ? 1.0 : 0.0;
+    v["passivity_min_eig"] = pa.min_eig;
+    v["passivity_fail_lo"] = pa.fail_bands.empty() ? NAN : pa.fail_bands.front().first;
+  }
+  if (wants({"d_vm", "d_cl"})) {
+    const SpreadResult sp = performanceSpreads(problem, config["wb"]);
+    v["d_vm"] = sp.d_vm;
+    v["d_cl"] = sp.d_cl;
+  }
+  if (wants({"cl_max_re", "stable"})) {
+    const std::vector<Complex> poles = actualClosedLoopSystem(problem).poles();
+    double max_re = -HUGE_VAL;
+    for (const Complex& p : poles) max_re = std::max(max_re, p.real());
+    v["cl_max_re"] = max_re;
+    v["stable"] = isStable(poles) ? 1.0 : 0.0;
+  }
+  std::vector<double> result;
+  for (const std::string& name : outputs) result.push_back(v.at(name));
+  return result;
+}
+
+}  // namespace vmc
