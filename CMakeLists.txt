@@ -37,9 +37,10 @@ add_library(vmc_analysis
   models/actuators/actuator.cpp
   models/linear/linear_vmc_problem.cpp
   models/linear/chapter8.cpp
+  models/linear/problem_config.cpp
 )
 target_include_directories(vmc_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(vmc_analysis PUBLIC Eigen3::Eigen)
+target_link_libraries(vmc_analysis PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus)
 
 # The virtual model language (thesis chapters 2-3, 5, 6.1) and the mechanisms written in it.
 file(GLOB VMC_MECHANISM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/models/mechanisms/*.cpp)

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "cli/command.hpp"
-#include "cli/problem_config.hpp"
+#include "cli/problem_flags.hpp"
 
 namespace vmc::cli {
 

@@ -18,7 +18,7 @@ const std::vector<std::string>& analyzeOutputNames() {
   return names;
 }
 
-std::vector<double> evaluateAnalyzeOutputs(const cli::ProblemConfig& config, const std::vector<std::string>& outputs) {
+std::vector<double> evaluateAnalyzeOutputs(const ProblemConfig& config, const std::vector<std::string>& outputs) {
   const LinearVmcProblem problem = config.build();
   const auto wants = [&outputs](std::initializer_list<const char*> names) {
     for (const char* n : names)

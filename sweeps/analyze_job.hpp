@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/problem_config.hpp"
+#include "models/linear/problem_config.hpp"
 
 namespace vmc {
 
@@ -14,6 +14,6 @@ namespace vmc {
 const std::vector<std::string>& analyzeOutputNames();
 
 /// The requested outputs at this problem; throws ParameterError for an invalid point.
-std::vector<double> evaluateAnalyzeOutputs(const cli::ProblemConfig& config, const std::vector<std::string>& outputs);
+std::vector<double> evaluateAnalyzeOutputs(const ProblemConfig& config, const std::vector<std::string>& outputs);
 
 }  // namespace vmc

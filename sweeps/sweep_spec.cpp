@@ -33,7 +33,7 @@ double number(const toml::table& t, const std::string& key, const std::string& w
   return *v;
 }
 
-SweepParameter readParameter(const toml::table& t, size_t index, const cli::ProblemConfig& base) {
+SweepParameter readParameter(const toml::table& t, size_t index, const ProblemConfig& base) {
   const std::string where = "parameter[" + std::to_string(index + 1) + "]";
   SweepParameter p;
   const std::optional<std::string> name = t["name"].value<std::string>();
@@ -161,8 +161,8 @@ std::vector<std::vector<double>> SweepSpec::points() const {
   return pts;
 }
 
-cli::ProblemConfig SweepSpec::configAt(const std::vector<double>& point) const {
-  cli::ProblemConfig c = base;
+ProblemConfig SweepSpec::configAt(const std::vector<double>& point) const {
+  ProblemConfig c = base;
   for (size_t d = 0; d < parameters.size(); ++d) c.values[parameters[d].name] = point[d];
   return c;
 }

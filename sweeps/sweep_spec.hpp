@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/problem_config.hpp"
+#include "models/linear/problem_config.hpp"
 
 namespace vmc {
 
@@ -38,14 +38,14 @@ struct SweepSpec {
   std::vector<std::string> outputs;
   int samples = 0;
   unsigned seed = 1;
-  cli::ProblemConfig base = cli::ProblemConfig::defaults();
+  ProblemConfig base = ProblemConfig::defaults();
 
   /// Throws ParameterError naming the key and value at fault.
   static SweepSpec load(const std::string& path);
   /// Every point's parameter values, in point-index order.
   std::vector<std::vector<double>> points() const;
   /// The problem at one point: base with the point's values.
-  cli::ProblemConfig configAt(const std::vector<double>& point) const;
+  ProblemConfig configAt(const std::vector<double>& point) const;
 };
 
 }  // namespace vmc

@@ -66,7 +66,7 @@ TEST(SweepSpec, ErrorsNameTheKey) {
 }
 
 TEST(AnalyzeJob, OutputsMatchTheAnalysis) {
-  cli::ProblemConfig c = cli::ProblemConfig::defaults();
+  ProblemConfig c = ProblemConfig::defaults();
   c.values["wv"] = 45.0;  // beyond the RHP crossing at 39.76
   const std::vector<double> v = evaluateAnalyzeOutputs(c, {"stable", "cl_max_re", "small_gain_pass"});
   EXPECT_EQ(v[0], 0.0);

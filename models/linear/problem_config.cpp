@@ -1,4 +1,4 @@
-#include "cli/problem_config.hpp"
+#include "models/linear/problem_config.hpp"
 
 #include <cmath>
 #include <set>
@@ -8,7 +8,7 @@
 #include "models/linear/chapter8.hpp"
 #include "models/parameter_error.hpp"
 
-namespace vmc::cli {
+namespace vmc {
 
 const std::vector<ScalarParameter>& scalarParameters() {
   static const std::vector<ScalarParameter> table = {
@@ -34,13 +34,14 @@ namespace {
 const std::set<std::string> kActuatorTypes = {"sea", "sea-physical", "ideal", "bandlimited"};
 const std::set<std::string> kSisoOnlyKeys = {"mr", "zv", "wv"};
 
+}  // namespace
 
-void checkActuator(const std::string& where, const std::string& type) {
+void checkActuatorName(const std::string& where, const std::string& type) {
   if (!kActuatorTypes.count(type))
     throw ParameterError(where, "unknown actuator '" + type + "' (expected sea, sea-physical, ideal or bandlimited)");
 }
 
-void checkScalar(const ScalarParameter& param, double value) {
+void checkScalarValue(const ScalarParameter& param, double value) {
   if (std::isnan(value) && std::isnan(param.default_value)) return;  // "not set": derived later
   if (param.key == "wenv" && value == INFINITY) return;
   if (param.positive) requirePositive(param.key, value, param.description);
@@ -48,6 +49,8 @@ void checkScalar(const ScalarParameter& param, double value) {
     if (!(value > -1.0)) throw ParameterError("kp", value, "must be > -1");
   } else requireNonNegative(param.key, value, param.description);
 }
+
+namespace {
 
 Eigen::MatrixXd readMatrix(const toml::node& node, const std::string& key) {
   const toml::array* rows = node.as_array();
@@ -114,7 +117,7 @@ void mergeTable(ProblemConfig& config, const toml::table& root, const std::strin
     if (key == "actuator") {
       const std::optional<std::string> type = node.value<std::string>();
       if (!type) throw ParameterError("actuator", "must be a string");
-      checkActuator("actuator", *type);
+      checkActuatorName("actuator", *type);
       actuator = *type;
     } else if (key == "mimo") {
       const toml::table* t = node.as_table();
@@ -137,7 +140,7 @@ void mergeTable(ProblemConfig& config, const toml::table& root, const std::strin
     } else if (known.count(key)) {
       std::optional<double> v = node.value<double>();
       if (!v) throw ParameterError(key, "must be a number (config " + path + ")");
-      checkScalar(*known[key], *v);
+      checkScalarValue(*known[key], *v);
       values[key] = *v;
     } else {
       throw ParameterError(key, "unknown key in config " + path);
@@ -178,8 +181,8 @@ ActuatorModel buildActuator(const ProblemConfig& c) {
 }  // namespace
 
 LinearVmcProblem ProblemConfig::build() const {
-  for (const ScalarParameter& p : scalarParameters()) checkScalar(p, values.at(p.key));
-  checkActuator("actuator", actuator);
+  for (const ScalarParameter& p : scalarParameters()) checkScalarValue(p, values.at(p.key));
+  checkActuatorName("actuator", actuator);
   LinearVmcProblem problem;
   if (mimo) {
     problem.robot = {mimo->robot_mass, mimo->robot_damping, mimo->robot_stiffness};
@@ -195,30 +198,4 @@ LinearVmcProblem ProblemConfig::build() const {
   return problem;
 }
 
-ProblemFlags::ProblemFlags(CLI::App& app) {
-  app.add_option("--config", config_path_, "TOML config file with any of the keys below (flags override it)")
-      ->check(CLI::ExistingFile);
-  actuator_option_ = app.add_option("--actuator", actuator_, "actuator model: sea (eqs 6.2-6.3, default), "
-                                                             "sea-physical (Figure 6-1), ideal, bandlimited");
-  for (const ScalarParameter& p : scalarParameters()) {
-    flag_values_[p.key] = p.default_value;
-    flag_options_[p.key] = app.add_option("--" + p.key, flag_values_[p.key], p.description);
-  }
-}
-
-ProblemConfig ProblemFlags::resolve() const {
-  ProblemConfig c = ProblemConfig::defaults();
-  if (!config_path_.empty()) c.mergeFile(config_path_);
-  if (actuator_option_->count()) {
-    checkActuator("actuator", actuator_);
-    c.actuator = actuator_;
-  }
-  for (const ScalarParameter& p : scalarParameters())
-    if (flag_options_.at(p.key)->count()) {
-      checkScalar(p, flag_values_.at(p.key));
-      c.values[p.key] = flag_values_.at(p.key);
-    }
-  return c;
-}
-
-}  // namespace vmc::cli
+}  // namespace vmc

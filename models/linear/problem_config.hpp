@@ -1,19 +1,19 @@
 #pragma once
 // The user-facing description of a linear VMC problem: named scalar parameters (the flags of
-// `vmc analyze` and keys of a TOML config file) plus optional matrices for MIMO problems.
-// Precedence: built-in defaults (thesis chapter 8) < config file < command-line flags.
+// `vmc analyze`, the keys of a TOML config file, the parameters of a sweep) plus optional matrices
+// for MIMO problems, and how it becomes a LinearVmcProblem.
+// Precedence: built-in defaults (thesis chapter 8) < config file < command-line flags (cli/problem_flags).
 
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
 #include <Eigen/Dense>
 
 #include "models/linear/linear_vmc_problem.hpp"
 
-namespace vmc::cli {
+namespace vmc {
 
 struct ScalarParameter {
   std::string key;          ///< flag --key and config key
@@ -24,6 +24,10 @@ struct ScalarParameter {
 
 /// Every scalar parameter, in the order --help lists them.
 const std::vector<ScalarParameter>& scalarParameters();
+/// Throws ParameterError unless the value is allowed for the parameter.
+void checkScalarValue(const ScalarParameter& parameter, double value);
+/// Throws ParameterError (naming field) unless the actuator name is known.
+void checkActuatorName(const std::string& field, const std::string& name);
 
 struct MimoMatrices {
   Eigen::MatrixXd robot_mass, robot_damping, robot_stiffness, vm_stiffness, vm_damping;
@@ -50,19 +54,4 @@ struct ProblemConfig {
   std::map<std::string, double> relevantValues() const;
 };
 
-/// Flags for every scalar, --actuator and --config, attached to a subcommand. After parsing,
-/// call resolve() to get defaults < file < flags.
-class ProblemFlags {
- public:
-  explicit ProblemFlags(CLI::App& app);
-  ProblemConfig resolve() const;
-
- private:
-  std::map<std::string, double> flag_values_;
-  std::map<std::string, CLI::Option*> flag_options_;
-  std::string actuator_;
-  CLI::Option* actuator_option_ = nullptr;
-  std::string config_path_;
-};
-
-}  // namespace vmc::cli
+}  // namespace vmc
