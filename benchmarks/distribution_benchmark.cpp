@@ -70,7 +70,10 @@ bool agree(const ParallelProblem& pr) {
   return (a - b).norm() <= 1e-8 * a.norm();
 }
 
-void DistributionSquare(benchmark::State& state) {
+using Distributor = VectorXd (*)(const ParallelProblem&, const VectorXd&);
+
+/// One benchmark body for both methods, so that they are timed on the very same problems.
+void timeDistribution(benchmark::State& state, Distributor distribute) {
   const int p = static_cast<int>(state.range(0));
   const ParallelProblem pr = millipede(p);
   if (!agree(pr)) {
@@ -78,23 +81,13 @@ void DistributionSquare(benchmark::State& state) {
     return;
   }
   const VectorXd F = wrench();
-  for (auto _ : state) benchmark::DoNotOptimize(distributeSquare(pr, F));
+  for (auto _ : state) benchmark::DoNotOptimize(distribute(pr, F));
   state.SetComplexityN(p);
   state.counters["K_size"] = 6.0 * p;
 }
 
-void DistributionPartitioned(benchmark::State& state) {
-  const int p = static_cast<int>(state.range(0));
-  const ParallelProblem pr = millipede(p);
-  if (!agree(pr)) {
-    state.SkipWithError("square and partitioned disagree");
-    return;
-  }
-  const VectorXd F = wrench();
-  for (auto _ : state) benchmark::DoNotOptimize(distributePartitioned(pr, F));
-  state.SetComplexityN(p);
-  state.counters["K_size"] = 6.0 * p;
-}
+void DistributionSquare(benchmark::State& state) { timeDistribution(state, distributeSquare); }
+void DistributionPartitioned(benchmark::State& state) { timeDistribution(state, distributePartitioned); }
 
 BENCHMARK(DistributionSquare)->Arg(3)->Arg(6)->Arg(12)->Arg(25)->Arg(50)->Arg(100)->Unit(benchmark::kMicrosecond)->Complexity();
 BENCHMARK(DistributionPartitioned)->Arg(3)->Arg(6)->Arg(12)->Arg(25)->Arg(50)->Arg(100)->Unit(benchmark::kMicrosecond)->Complexity();
