@@ -14,7 +14,8 @@ namespace vmc {
 const std::vector<std::string>& analyzeOutputNames() {
   static const std::vector<std::string> names = {"small_gain_margin", "small_gain_pass", "passivity_pass",
                                                  "passivity_min_eig", "passivity_fail_lo", "d_vm",
-                                                 "d_cl",              "cl_max_re",         "stable"};
+                                                 "d_cl",              "cl_max_re",         "stable",
+                                                 "passivity_margin"};
   return names;
 }
 
@@ -42,6 +43,7 @@ std::vector<double> evaluateAnalyzeOutputs(const ProblemConfig& config, const st
     v["d_vm"] = sp.d_vm;
     v["d_cl"] = sp.d_cl;
   }
+  if (wants({"passivity_margin"})) v["passivity_margin"] = passivityMargin(problem);
   if (wants({"cl_max_re", "stable"})) {
     const std::vector<Complex> poles = actualClosedLoopSystem(problem).poles();
     double max_re = -HUGE_VAL;

@@ -110,7 +110,42 @@ std::vector<std::pair<double, double>> clipTo(std::vector<std::pair<double, doub
   return clipped;
 }
 
+/// min over [0, 1] of a real polynomial: endpoints and the real roots of its derivative inside.
+double minOnUnitInterval(const Polynomial& q) {
+  double m = std::min(q(0.0), q(1.0));
+  for (const Complex& r : q.derivative().roots())
+    if (std::abs(r.imag()) <= 1e-9 && r.real() > 0.0 && r.real() < 1.0) m = std::min(m, q(r.real()));
+  return m;
+}
+
 }  // namespace
+
+double passivityMargin(const LinearVmcProblem& p) {
+  if (p.joints() != 1) throw std::invalid_argument("passivity margin: defined for one joint only so far");
+  // Re Y(jw) |P(jw)|^2 = N(w), even in w. With x = (w / w_c)^2, N = Q(x); the margin is the least
+  // value of Q on x in [0, 1] and of its reversal y^n Q(1/y) on y in [0, 1] (i.e. x >= 1), with
+  // Q's coefficients normalised and its exact factors x^k at DC removed (a port lossless at DC is
+  // not a failure). Continuous in the parameters, and >= 0 exactly when Re Y >= 0 for all w: at
+  // y = 0 it is Q's leading coefficient, which is what changes sign when a fail band enters from
+  // w = infinity (the chapter-8 boundary).
+  const std::vector<Complex> roots = characteristicRoots(p);
+  double lo = HUGE_VAL, hi = 0.0;
+  for (const Complex& r : roots)
+    if (std::abs(r) > 1e-12) lo = std::min(lo, std::abs(r)), hi = std::max(hi, std::abs(r));
+  const double w_c = hi > 0.0 ? std::sqrt(lo * hi) : 1.0;
+  const Polynomial n = realPartNumerator(p);
+  std::vector<double> q;
+  for (int k = 0; 2 * k <= n.degree(); ++k) q.push_back(n[2 * k] * std::pow(w_c, 2 * k));
+  double scale = 0.0;
+  for (double c : q) scale = std::max(scale, std::abs(c));
+  if (scale == 0.0) return 0.0;  // lossless at every frequency
+  for (double& c : q) c /= scale;
+  size_t first = 0;
+  while (first + 1 < q.size() && std::abs(q[first]) < 1e-12) ++first;
+  const std::vector<double> kept(q.begin() + static_cast<long>(first), q.end());
+  const Polynomial forward(kept), reversed(std::vector<double>(kept.rbegin(), kept.rend()));
+  return std::min(minOnUnitInterval(forward), minOnUnitInterval(reversed));
+}
 
 PassivityResult passivityTest(const LinearVmcProblem& p, double w_env) {
   requirePositive("wenv", w_env == HUGE_VAL ? 1.0 : w_env, "environment roll-off frequency, rad/s");

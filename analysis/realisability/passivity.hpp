@@ -39,5 +39,10 @@ PassivityResult passivityTest(const LinearVmcProblem& p, double w_env_rad_s);
 double hermitianPartMinEigenvalue(const LinearVmcProblem& p, double w_rad_s);
 /// The same divided by 2 sigma_max(Y): the cosine of the phase of Y in SISO; scale-free.
 double normalizedHermitianMinEigenvalue(const LinearVmcProblem& p, double w_rad_s);
+/// A continuous passivity margin for one joint (for optimisers, whose constraints must be
+/// continuous): >= 0 exactly when Re Y(jw) >= 0 at every w, crossing 0 continuously at the
+/// boundary even where a fail band enters from w = infinity. Stability of CL' is not part of it
+/// (combine with the largest real pole). Throws std::invalid_argument for several joints.
+double passivityMargin(const LinearVmcProblem& p);
 
 }  // namespace vmc

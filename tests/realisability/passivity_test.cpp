@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "analysis/lti/frequency_response.hpp"
+#include "analysis/loci/parameter_locus.hpp"
 #include "analysis/realisability/passivity.hpp"
 #include "models/linear/chapter8.hpp"
 
@@ -117,6 +118,43 @@ TEST(Passivity, VirtualSpringStifferThanThePhysicalSpringIsNotPassive) {
   c.wv = std::sqrt(0.8 * c.ks / c.mr);
   const PassivityResult soft = passivityTest(chapter8Problem(c), HUGE_VAL);
   EXPECT_TRUE(soft.fail_bands.empty());
+}
+
+}  // namespace
+}  // namespace vmc
+
+namespace vmc {
+namespace {
+
+double marginAt(double wv) {
+  Chapter8Parameters c;
+  c.wv = wv;
+  return passivityMargin(chapter8Problem(c));
+}
+
+TEST(PassivityMargin, SignAgreesWithTheTestAndItCrossesZeroAtTheBoundary) {
+  for (double wv : {2.0, 5.0, 10.0, 25.0, 29.0, 31.0, 35.0}) {
+    Chapter8Parameters c;
+    c.wv = wv;
+    const PassivityResult r = passivityTest(chapter8Problem(c), HUGE_VAL);
+    EXPECT_EQ(marginAt(wv) >= 0.0, r.fail_bands.empty()) << "wv = " << wv << " margin " << marginAt(wv);
+  }
+  // The boundary of the closed form (positive root of w_v^2 - 30 w_v - 1 = 0 with the defaults,
+  // exactly: c2 = 0) is where the margin crosses zero, continuously.
+  const Chapter8Parameters c;
+  const double a = -2.0 * c.zn * c.wn * c.mr, b = c.wn * c.wn * 2.0 * c.zv * c.mr * (4.0 * c.zn * c.zn - 1.0);
+  const double k = 2.0 * c.zn * c.wn * c.ks;
+  const double boundary = (-b - std::sqrt(b * b - 4.0 * a * k)) / (2.0 * a);
+  EXPECT_NEAR(bisectSignChange(marginAt, 20.0, 40.0), boundary, 1e-9 * boundary);
+  EXPECT_LT(std::abs(marginAt(boundary * (1 + 1e-6))), 1e-4);
+  EXPECT_LT(std::abs(marginAt(boundary * (1 - 1e-6))), 1e-4);
+}
+
+TEST(PassivityMargin, DetectsTheNarrowMidFrequencyBand) {
+  EXPECT_LT(passivityMargin(narrowActiveBand(1e-4, 10.0)), 0.0);
+  LinearVmcProblem ideal = chapter8Problem({});
+  ideal.actuators = {idealTorqueSource()};
+  EXPECT_GT(passivityMargin(ideal), 0.0);
 }
 
 }  // namespace

@@ -78,3 +78,18 @@ TEST(AnalyzeJob, OutputsMatchTheAnalysis) {
 
 }  // namespace
 }  // namespace vmc
+
+namespace vmc {
+namespace {
+
+TEST(AnalyzeJob, PassivityMarginAgreesWithPassFail) {
+  for (double wv : {5.0, 25.0, 31.0}) {
+    ProblemConfig c = ProblemConfig::defaults();
+    c.values["wv"] = wv;
+    const std::vector<double> v = evaluateAnalyzeOutputs(c, {"passivity_margin", "passivity_pass"});
+    EXPECT_EQ(v[0] >= 0.0, v[1] == 1.0) << "wv = " << wv;
+  }
+}
+
+}  // namespace
+}  // namespace vmc
