@@ -10,6 +10,7 @@
 #include "cli/locus_command.hpp"
 #include "cli/saturation_command.hpp"
 #include "cli/sweep_command.hpp"
+#include "cli/tune_command.hpp"
 #include "models/parameter_error.hpp"
 
 int main(int argc, char** argv) {
@@ -28,6 +29,7 @@ int main(int argc, char** argv) {
   saturation->require_subcommand(1);
   commands.push_back(std::make_unique<vmc::cli::SaturationSingleLegCommand>(*saturation));
   commands.push_back(std::make_unique<vmc::cli::SweepCommand>(app));
+  commands.push_back(std::make_unique<vmc::cli::TuneCommand>(app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

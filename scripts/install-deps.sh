@@ -12,6 +12,7 @@ packages=(
   gnuplot-nox fonts-dejavu-core # plots: pngcairo and svg terminals, a font for their text
   libgtest-dev libbenchmark-dev # tests and benchmarks
   libopenmpi-dev openmpi-bin    # distributed sweeps (mpirun)
+  libnlopt-cxx-dev              # gain tuning
 )
 
 missing=()

@@ -14,6 +14,7 @@ file(GLOB VMC_TEST_SOURCES CONFIGURE_DEPENDS
 )
 add_executable(vmc_tests ${VMC_TEST_SOURCES})
 target_link_libraries(vmc_tests PRIVATE vmc_cli_lib GTest::gtest_main)
+target_compile_definitions(vmc_tests PRIVATE VMC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(vmc_tests DISCOVERY_TIMEOUT 60)
 
 # End-to-end tests of the vmc binary: exit codes, JSON contract, output folders.

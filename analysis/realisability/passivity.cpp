@@ -56,7 +56,7 @@ ComplexPolynomial multiply(const ComplexPolynomial& a, const ComplexPolynomial& 
 /// corrected characteristic polynomial of 8.9), so Re Y(jw) = Re[jw Da(jw) conj(P(jw))] / |P(jw)|^2.
 /// Returns the numerator, a real polynomial in w whose positive roots are the only places where
 /// the SISO port can change between passive and active.
-Polynomial realPartNumerator(const LinearVmcProblem& p) {
+std::vector<double> realPartNumeratorCoefficients(const LinearVmcProblem& p) {
   const ActuatorModel& a = p.actuators[0];
   Polynomial da = a.G.den(), ng = a.G.num(), nz = a.Z.num();
   if (!a.G.den().approxEqual(a.Z.den(), 1e-14)) {
@@ -69,10 +69,14 @@ Polynomial realPartNumerator(const LinearVmcProblem& p) {
   const Polynomial characteristic = robot * da + ng * vm - nz;
   const ComplexPolynomial jw_da = multiply({0.0, Complex(0.0, 1.0)}, onImaginaryAxis(da, false));
   const ComplexPolynomial product = multiply(jw_da, onImaginaryAxis(characteristic, true));
+  // Untrimmed: the length is the nominal degree + 1, so that a leading coefficient that happens to
+  // cancel to exactly 0.0 (a passivity boundary) stays a coefficient rather than lowering the degree.
   std::vector<double> real(product.size());
   for (size_t k = 0; k < product.size(); ++k) real[k] = product[k].real();
-  return Polynomial(std::move(real));
+  return real;
 }
+
+Polynomial realPartNumerator(const LinearVmcProblem& p) { return Polynomial(realPartNumeratorCoefficients(p)); }
 
 /// The positive real roots of the numerator, sorted: candidate band edges, exact to root accuracy.
 std::vector<double> positiveRealRoots(const Polynomial& poly) {
@@ -110,6 +114,27 @@ std::vector<std::pair<double, double>> clipTo(std::vector<std::pair<double, doub
   return clipped;
 }
 
+/// Degree of the numerator of Re Y for this problem's structure, not its values: a leading
+/// coefficient that vanishes at a passivity boundary must stay a coefficient (else the margin
+/// would jump there), while one that vanishes for every parameter value (real parts that cancel
+/// identically) must go. The larger trimmed degree at these values and at perturbed ones
+/// separates the two.
+int structuralDegree(const LinearVmcProblem& p) {
+  const auto trimmedDegree = [](const std::vector<double>& c) {
+    double scale = 0.0;
+    for (double x : c) scale = std::max(scale, std::abs(x));
+    int d = static_cast<int>(c.size()) - 1;
+    while (d > 0 && std::abs(c[d]) <= 1e-12 * scale) --d;
+    return d;
+  };
+  LinearVmcProblem perturbed = p;
+  perturbed.virtual_model.stiffness *= 1.37;
+  perturbed.virtual_model.damping *= 0.71;
+  perturbed.robot.mass *= 1.13;
+  perturbed.robot.damping *= 0.89;
+  return std::max(trimmedDegree(realPartNumeratorCoefficients(p)), trimmedDegree(realPartNumeratorCoefficients(perturbed)));
+}
+
 /// min over [0, 1] of a real polynomial: endpoints and the real roots of its derivative inside.
 double minOnUnitInterval(const Polynomial& q) {
   double m = std::min(q(0.0), q(1.0));
@@ -133,9 +158,9 @@ double passivityMargin(const LinearVmcProblem& p) {
   for (const Complex& r : roots)
     if (std::abs(r) > 1e-12) lo = std::min(lo, std::abs(r)), hi = std::max(hi, std::abs(r));
   const double w_c = hi > 0.0 ? std::sqrt(lo * hi) : 1.0;
-  const Polynomial n = realPartNumerator(p);
+  const std::vector<double> n = realPartNumeratorCoefficients(p);  // even in w: odd entries are round-off
   std::vector<double> q;
-  for (int k = 0; 2 * k <= n.degree(); ++k) q.push_back(n[2 * k] * std::pow(w_c, 2 * k));
+  for (int k = 0; 2 * k <= structuralDegree(p); ++k) q.push_back(n[2 * k] * std::pow(w_c, 2.0 * k));
   double scale = 0.0;
   for (double c : q) scale = std::max(scale, std::abs(c));
   if (scale == 0.0) return 0.0;  // lossless at every frequency
@@ -143,8 +168,10 @@ double passivityMargin(const LinearVmcProblem& p) {
   size_t first = 0;
   while (first + 1 < q.size() && std::abs(q[first]) < 1e-12) ++first;
   const std::vector<double> kept(q.begin() + static_cast<long>(first), q.end());
+  // The reversal keeps Q's structural leading coefficient as its constant term, even at 0.0.
   const Polynomial forward(kept), reversed(std::vector<double>(kept.rbegin(), kept.rend()));
-  return std::min(minOnUnitInterval(forward), minOnUnitInterval(reversed));
+  const double at_infinity = kept.back();  // y = 0
+  return std::min({minOnUnitInterval(forward), minOnUnitInterval(reversed), at_infinity});
 }
 
 PassivityResult passivityTest(const LinearVmcProblem& p, double w_env) {

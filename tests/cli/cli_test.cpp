@@ -251,3 +251,26 @@ TEST(ForcesTrotSupport, BadInputExitsTwo) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(TuneCommand, JsonContract) {
+  const CommandResult r = vmc(std::string("tune ") + VMC_SOURCE_DIR + "/configs/tune-wv-small-gain.toml --json -j 1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["algorithm"], "cobyla");
+  EXPECT_GT(j["evaluations"].get<int>(), 0);
+  EXPECT_NEAR(j["best"]["params"]["wv"].get<double>(), 34.5065, 1e-3);
+  EXPECT_NEAR(j["best"]["objective"].get<double>(), j["best"]["params"]["wv"].get<double>(), 1e-12);
+  EXPECT_GE(j["best"]["constraints"]["small_gain_margin"].get<double>(), 1.0 - 1e-9);
+  EXPECT_DOUBLE_EQ(j["start"]["params"]["wv"].get<double>(), 5.0);
+  ASSERT_FALSE(j["history"].empty());
+  EXPECT_EQ(j["history"][0].size(), 2u);
+  const fs::path out = scratch("tune");
+  ASSERT_EQ(vmc(std::string("tune ") + VMC_SOURCE_DIR + "/configs/tune-wv-passive.toml --out " + out.string()).exit_code, 0);
+  EXPECT_GT(fs::file_size(out / "convergence.png"), 0u);
+  EXPECT_GT(fs::file_size(out / "history.csv"), 0u);
+  fs::remove_all(out);
+}
+
+}  // namespace

@@ -1,0 +1,78 @@
+#include "cli/tune_command.hpp"
+
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "plots/plot_writer.hpp"
+#include "reports/json_numbers.hpp"
+#include "sweeps/tuning.hpp"
+
+namespace vmc::cli {
+
+TuneCommand::TuneCommand(CLI::App& parent) {
+  app_ = parent.add_subcommand(
+      "tune",
+      "Tune virtual gains with NLopt (cobyla, isres, auglag): maximise a parameter or minimise an output of "
+      "vmc analyze subject to requirements such as small_gain_margin >= 1 or passivity_margin >= 0 (a TOML spec, "
+      "see configs/tune-*.toml). Multi-start on worker threads, fixed seeds.");
+  app_->add_option("spec", spec_path_, "tune spec (TOML)")->required()->check(CLI::ExistingFile);
+  app_->add_flag("--json", json_, "print one JSON object");
+  app_->add_option("-j,--jobs", threads_, "threads for the starts (default: all cores)");
+  app_->add_option("--out", out_dir_, "write the result, the convergence history (CSV) and its plot to this folder");
+}
+
+namespace {
+nlohmann::json pointJson(const TuneSpec& spec, const TunePoint& p) {
+  nlohmann::json params = nlohmann::json::object(), constraints = nlohmann::json::object();
+  for (size_t i = 0; i < spec.variables.size(); ++i) params[spec.variables[i].name] = p.params[i];
+  for (size_t i = 0; i < spec.constraints.size(); ++i) constraints[spec.constraints[i].output] = jsonNumber(p.constraint_values[i]);
+  return {{"params", params}, {"objective", jsonNumber(p.objective)}, {"constraints", constraints}, {"feasible", p.feasible}};
+}
+}  // namespace
+
+int TuneCommand::run() {
+  const TuneSpec spec = TuneSpec::load(spec_path_);
+  const int threads = threads_ > 0 ? threads_ : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const TuneResult r = tune(spec, threads);
+  nlohmann::json history = nlohmann::json::array();
+  for (const auto& [k, f] : r.history) history.push_back({k, jsonNumber(f)});
+  const nlohmann::json j = {{"algorithm", spec.algorithm},
+                            {"objective", spec.maximize_variable.empty() ? "minimize " + spec.minimize_output
+                                                                         : "maximize " + spec.maximize_variable},
+                            {"evaluations", r.evaluations},
+                            {"starts", spec.starts},
+                            {"seed", spec.seed},
+                            {"best", pointJson(spec, r.best)},
+                            {"start", pointJson(spec, r.start)},
+                            {"history", history}};
+  if (json_) std::cout << j.dump() << "\n";
+  else {
+    std::cout << std::setprecision(10) << "vmc tune (" << spec.algorithm << ", " << spec.starts << " start(s), "
+              << r.evaluations << " evaluations): " << j["objective"].get<std::string>() << "\n";
+    for (size_t i = 0; i < spec.variables.size(); ++i)
+      std::cout << "  " << spec.variables[i].name << ": start " << r.start.params[i] << " -> best " << r.best.params[i] << "\n";
+    for (size_t i = 0; i < spec.constraints.size(); ++i)
+      std::cout << "  " << spec.constraints[i].output << (spec.constraints[i].is_minimum ? " >= " : " <= ")
+                << spec.constraints[i].bound << ": start " << r.start.constraint_values[i] << ", best "
+                << r.best.constraint_values[i] << "\n";
+  }
+  if (!out_dir_.empty()) {
+    OutputDirectory out(out_dir_);
+    std::ofstream(out.file("tune.json")) << j.dump(2) << "\n";
+    std::vector<Row> rows;
+    for (const auto& [k, f] : r.history) rows.push_back({static_cast<double>(k), f});
+    writeCsv(out, "history.csv", {"evaluation", "best_feasible_objective"}, rows);
+    renderFigures(out, {{"convergence",
+                         {{"Convergence: best feasible objective (" + j["objective"].get<std::string>() + ")", "evaluation",
+                           "objective", false, false, {{"history.csv", 1, 2, "best so far", "lines lw 2", "", 0}}, ""}}}});
+    out.commit();
+    std::cerr << "vmc tune: wrote " << out.target().string() << "\n";
+  }
+  return 0;
+}
+
+}  // namespace vmc::cli

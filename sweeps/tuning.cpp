@@ -1,0 +1,267 @@
+#include "sweeps/tuning.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <mutex>
+#include <random>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include <nlopt.hpp>
+#include <toml++/toml.h>
+
+#include "models/parameter_error.hpp"
+#include "sweeps/analyze_job.hpp"
+
+namespace vmc {
+
+namespace {
+
+double number(const toml::table& t, const std::string& key, const std::string& where) {
+  const std::optional<double> v = t[key].value<double>();
+  if (!v) throw ParameterError(where + "." + key, "must be a number");
+  return *v;
+}
+
+bool knownOutput(const std::string& name) {
+  const auto& names = analyzeOutputNames();
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+nlopt::algorithm algorithmOf(const std::string& name) {
+  if (name == "cobyla") return nlopt::LN_COBYLA;
+  if (name == "isres") return nlopt::GN_ISRES;
+  if (name == "auglag") return nlopt::AUGLAG;
+  throw ParameterError("algorithm", "unknown algorithm '" + name + "' (cobyla, isres, auglag)");
+}
+
+}  // namespace
+
+TuneSpec TuneSpec::load(const std::string& path) {
+  toml::table root;
+  try {
+    root = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    throw ParameterError("tune spec " + path, "malformed TOML at line " + std::to_string(e.source().begin.line) +
+                                                  ": " + std::string(e.description()));
+  }
+  TuneSpec s;
+  for (const auto& [raw, node] : root) {
+    const std::string key(raw.str());
+    if (key == "algorithm") s.algorithm = node.value<std::string>().value_or("?");
+    else if (key == "maximize") s.maximize_variable = node.value<std::string>().value_or("");
+    else if (key == "minimize") s.minimize_output = node.value<std::string>().value_or("");
+    else if (key == "starts") s.starts = static_cast<int>(node.value<int64_t>().value_or(0));
+    else if (key == "seed") s.seed = static_cast<unsigned>(node.value<int64_t>().value_or(1));
+    else if (key == "max_evaluations") s.max_evaluations = static_cast<int>(node.value<int64_t>().value_or(0));
+    else if (key == "xtol_rel") s.xtol_rel = node.value<double>().value_or(-1.0);
+    else if (key == "base") {
+      std::ostringstream text;
+      text << *node.as_table();
+      s.base.mergeText(text.str(), "[base] of " + path);
+    } else if (key != "variable" && key != "constraint")
+      throw ParameterError(key, "unknown key in tune spec " + path);
+  }
+  algorithmOf(s.algorithm);
+  if (s.starts < 1) throw ParameterError("starts", "must be an integer >= 1");
+  if (s.max_evaluations < 1) throw ParameterError("max_evaluations", "must be an integer >= 1");
+  if (!(s.xtol_rel > 0.0)) throw ParameterError("xtol_rel", "must be > 0");
+  if (const toml::array* vars = root["variable"].as_array())
+    for (size_t i = 0; i < vars->size(); ++i) {
+      const std::string where = "variable[" + std::to_string(i + 1) + "]";
+      const toml::table* t = (*vars)[i].as_table();
+      if (!t) throw ParameterError(where, "must be a table");
+      TuneVariable v{t->get("name") ? (*t)["name"].value<std::string>().value_or("") : "", number(*t, "from", where),
+                     number(*t, "to", where), 0.0};
+      if (!s.base.values.count(v.name)) throw ParameterError(where + ".name", "unknown parameter '" + v.name + "'");
+      if (!(v.to > v.from)) throw ParameterError(where + ".to", v.to, "must be > from");
+      v.start = t->get("start") ? number(*t, "start", where) : 0.5 * (v.from + v.to);
+      if (v.start < v.from || v.start > v.to) throw ParameterError(where + ".start", v.start, "must lie in [from, to]");
+      s.variables.push_back(v);
+    }
+  if (s.variables.empty()) throw ParameterError("variable", "a tune spec needs at least one [[variable]]");
+  if (const toml::array* cons = root["constraint"].as_array())
+    for (size_t i = 0; i < cons->size(); ++i) {
+      const std::string where = "constraint[" + std::to_string(i + 1) + "]";
+      const toml::table* t = (*cons)[i].as_table();
+      if (!t) throw ParameterError(where, "must be a table");
+      TuneConstraint c;
+      c.output = (*t)["output"].value<std::string>().value_or("");
+      if (!knownOutput(c.output)) throw ParameterError(where + ".output", "unknown output '" + c.output + "'");
+      if (t->get("min") && t->get("max")) throw ParameterError(where, "give min or max, not both");
+      c.is_minimum = t->get("min") != nullptr;
+      if (!c.is_minimum && !t->get("max")) throw ParameterError(where, "needs min or max");
+      c.bound = number(*t, c.is_minimum ? "min" : "max", where);
+      s.constraints.push_back(c);
+    }
+  const bool maximizes = !s.maximize_variable.empty(), minimizes = !s.minimize_output.empty();
+  if (maximizes == minimizes) throw ParameterError("maximize", "give exactly one of maximize (a variable) or minimize (an output)");
+  if (maximizes && std::none_of(s.variables.begin(), s.variables.end(),
+                                [&](const TuneVariable& v) { return v.name == s.maximize_variable; }))
+    throw ParameterError("maximize", "'" + s.maximize_variable + "' is not one of the variables");
+  if (minimizes && !knownOutput(s.minimize_output)) throw ParameterError("minimize", "unknown output '" + s.minimize_output + "'");
+  return s;
+}
+
+namespace {
+
+class Evaluator {
+ public:
+  explicit Evaluator(const TuneSpec& spec) : spec_(spec) {
+    for (const TuneConstraint& c : spec.constraints) outputs_.push_back(c.output);
+    if (!spec.minimize_output.empty()) outputs_.push_back(spec.minimize_output);
+  }
+
+  TunePoint evaluate(const std::vector<double>& x) const {
+    TunePoint p;
+    p.params = x;
+    ProblemConfig c = spec_.base;
+    for (size_t i = 0; i < x.size(); ++i) c.values[spec_.variables[i].name] = x[i];
+    std::vector<double> out;
+    try {
+      out = evaluateAnalyzeOutputs(c, outputs_);
+    } catch (const std::exception&) {  // an invalid point counts as infeasible, far from the bounds
+      out.assign(outputs_.size(), NAN);
+    }
+    p.constraint_values.assign(out.begin(), out.begin() + static_cast<long>(spec_.constraints.size()));
+    p.feasible = std::all_of(out.begin(), out.end(), [](double v) { return !std::isnan(v); });
+    for (size_t i = 0; i < spec_.constraints.size() && p.feasible; ++i) p.feasible = violation(i, out[i]) <= 0.0;
+    if (!spec_.minimize_output.empty()) p.objective = out.back();
+    else
+      for (size_t i = 0; i < x.size(); ++i)
+        if (spec_.variables[i].name == spec_.maximize_variable) p.objective = x[i];
+    return p;
+  }
+
+  /// <= 0 when constraint i holds; continuous in the output.
+  double violation(size_t i, double value) const {
+    if (std::isnan(value)) return 1e6;
+    if (std::isinf(value)) return value > 0 ? (spec_.constraints[i].is_minimum ? -1e6 : 1e6) : (spec_.constraints[i].is_minimum ? 1e6 : -1e6);
+    const TuneConstraint& c = spec_.constraints[i];
+    return c.is_minimum ? c.bound - value : value - c.bound;
+  }
+
+  /// NLopt minimises: the negated objective when maximising.
+  double toMinimise(const TunePoint& p) const {
+    if (std::isnan(p.objective)) return 1e30;
+    return spec_.minimize_output.empty() ? -p.objective : p.objective;
+  }
+
+ private:
+  const TuneSpec& spec_;
+  std::vector<std::string> outputs_;
+};
+
+struct SharedLog {
+  std::mutex lock;
+  int evaluations = 0;
+  bool have_best = false;
+  TunePoint best;
+  std::vector<std::pair<int, double>> history;
+};
+
+struct RunContext {
+  const TuneSpec* spec;
+  const Evaluator* evaluator;
+  SharedLog* log;
+  // The last point NLopt asked for, so the constraint callbacks reuse one evaluation.
+  std::vector<double> cached_x;
+  TunePoint cached;
+};
+
+const TunePoint& evaluateCached(RunContext& ctx, const std::vector<double>& x) {
+  if (ctx.cached_x != x) {
+    // COBYLA may step slightly outside the bounds: clamp before evaluating.
+    std::vector<double> clamped = x;
+    for (size_t i = 0; i < x.size(); ++i)
+      clamped[i] = std::clamp(x[i], ctx.spec->variables[i].from, ctx.spec->variables[i].to);
+    ctx.cached = ctx.evaluator->evaluate(clamped);
+    ctx.cached_x = x;
+    std::lock_guard<std::mutex> guard(ctx.log->lock);
+    const int n = ++ctx.log->evaluations;
+    const bool better = ctx.cached.feasible &&
+                        (!ctx.log->have_best || ctx.evaluator->toMinimise(ctx.cached) < ctx.evaluator->toMinimise(ctx.log->best));
+    if (better) ctx.log->best = ctx.cached, ctx.log->have_best = true;
+    ctx.log->history.emplace_back(n, ctx.log->have_best ? ctx.log->best.objective : NAN);
+  }
+  return ctx.cached;
+}
+
+double objectiveCallback(const std::vector<double>& x, std::vector<double>&, void* data) {
+  RunContext& ctx = *static_cast<RunContext*>(data);
+  return ctx.evaluator->toMinimise(evaluateCached(ctx, x));
+}
+
+struct ConstraintData {
+  RunContext* ctx;
+  size_t index;
+};
+
+double constraintCallback(const std::vector<double>& x, std::vector<double>&, void* data) {
+  const ConstraintData& c = *static_cast<ConstraintData*>(data);
+  const TunePoint& p = evaluateCached(*c.ctx, x);
+  return c.ctx->evaluator->violation(c.index, p.constraint_values.empty() ? NAN : p.constraint_values[c.index]);
+}
+
+void runStart(const TuneSpec& spec, const Evaluator& evaluator, SharedLog& log, std::vector<double> x0, unsigned seed) {
+  nlopt::srand(seed);  // NLopt's generator is thread-local
+  const unsigned n = static_cast<unsigned>(spec.variables.size());
+  nlopt::opt opt(algorithmOf(spec.algorithm), n);
+  std::vector<double> lo, hi;
+  for (const TuneVariable& v : spec.variables) lo.push_back(v.from), hi.push_back(v.to);
+  opt.set_lower_bounds(lo);
+  opt.set_upper_bounds(hi);
+  if (spec.algorithm == "auglag") {
+    nlopt::opt local(nlopt::LN_SBPLX, n);
+    local.set_xtol_rel(spec.xtol_rel);
+    opt.set_local_optimizer(local);
+  }
+  RunContext ctx{&spec, &evaluator, &log, {}, {}};
+  std::vector<ConstraintData> constraint_data;
+  for (size_t i = 0; i < spec.constraints.size(); ++i) constraint_data.push_back({&ctx, i});
+  opt.set_min_objective(objectiveCallback, &ctx);
+  for (ConstraintData& c : constraint_data) opt.add_inequality_constraint(constraintCallback, &c, 0.0);
+  opt.set_xtol_rel(spec.xtol_rel);
+  opt.set_maxeval(spec.max_evaluations);
+  double f = 0.0;
+  try {
+    opt.optimize(x0, f);
+  } catch (const nlopt::roundoff_limited&) {  // the best point found so far is kept by the log
+  } catch (const nlopt::forced_stop&) {
+  }
+}
+
+}  // namespace
+
+TuneResult tune(const TuneSpec& spec, int threads) {
+  const Evaluator evaluator(spec);
+  SharedLog log;
+  std::vector<std::vector<double>> starts;
+  std::vector<double> given;
+  for (const TuneVariable& v : spec.variables) given.push_back(v.start);
+  starts.push_back(given);
+  std::mt19937 rng(spec.seed);
+  for (int k = 1; k < spec.starts; ++k) {
+    std::vector<double> x;
+    for (const TuneVariable& v : spec.variables) x.push_back(std::uniform_real_distribution<double>(v.from, v.to)(rng));
+    starts.push_back(x);
+  }
+  std::atomic<size_t> next{0};
+  std::vector<std::thread> pool;
+  for (int t = 0; t < std::max(1, std::min<int>(threads, static_cast<int>(starts.size()))); ++t)
+    pool.emplace_back([&]() {
+      for (size_t k; (k = next++) < starts.size();) runStart(spec, evaluator, log, starts[k], spec.seed + 7919u * k);
+    });
+  for (std::thread& t : pool) t.join();
+  TuneResult r;
+  r.evaluations = log.evaluations;
+  r.start = evaluator.evaluate(given);
+  r.history = log.history;
+  if (!log.have_best) throw std::runtime_error("tune: no feasible point found in " + std::to_string(log.evaluations) + " evaluations");
+  r.best = log.best;
+  return r;
+}
+
+}  // namespace vmc
