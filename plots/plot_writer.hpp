@@ -38,7 +38,7 @@ struct Panel {
 struct Figure {
   std::string name;    ///< file stem: NAME.gp, NAME.png, NAME.svg
   std::vector<Panel> panels;  ///< stacked vertically
-  std::string script;  ///< if set, gnuplot commands drawing the figure instead of the panels (e.g. splot maps)
+  std::string script = "";  ///< if set, gnuplot commands drawing the figure instead of the panels (e.g. splot maps)
 };
 
 /// Renders every figure with one gnuplot process; throws std::runtime_error naming the figure

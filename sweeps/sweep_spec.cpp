@@ -10,28 +10,13 @@
 #include <toml++/toml.h>
 
 #include "analysis/lti/frequency_response.hpp"
+#include "models/linear/toml_file.hpp"
 #include "models/parameter_error.hpp"
 #include "sweeps/analyze_job.hpp"
 
 namespace vmc {
 
 namespace {
-
-toml::table parseFile(const std::string& path) {
-  try {
-    return toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    const auto& where = e.source().begin;
-    throw ParameterError("sweep spec " + path, "malformed TOML at line " + std::to_string(where.line) + ", column " +
-                                                   std::to_string(where.column) + ": " + std::string(e.description()));
-  }
-}
-
-double number(const toml::table& t, const std::string& key, const std::string& where) {
-  const std::optional<double> v = t[key].value<double>();
-  if (!v) throw ParameterError(where + "." + key, "must be a number");
-  return *v;
-}
 
 SweepParameter readParameter(const toml::table& t, size_t index, const ProblemConfig& base) {
   const std::string where = "parameter[" + std::to_string(index + 1) + "]";
@@ -57,8 +42,8 @@ SweepParameter readParameter(const toml::table& t, size_t index, const ProblemCo
   else if (grid == "log") p.kind = GridKind::Log;
   else if (grid == "lhs") p.kind = GridKind::LatinHypercube;
   else throw ParameterError(where + ".grid", "unknown grid '" + grid + "' (linear, log, list, lhs)");
-  p.from = number(t, "from", where);
-  p.to = number(t, "to", where);
+  p.from = tomlNumber(t, "from", where);
+  p.to = tomlNumber(t, "to", where);
   if (!(p.to > p.from)) throw ParameterError(where + ".to", p.to, "must be > from = " + std::to_string(p.from));
   if (p.kind == GridKind::Log && !(p.from > 0.0)) throw ParameterError(where + ".from", p.from, "a log grid needs from > 0");
   if (p.kind != GridKind::LatinHypercube) {
@@ -84,7 +69,7 @@ std::vector<double> gridValues(const SweepParameter& p) {
 }  // namespace
 
 SweepSpec SweepSpec::load(const std::string& path) {
-  const toml::table root = parseFile(path);
+  const toml::table root = parseTomlFile(path, "sweep spec");
   SweepSpec spec;
   for (const auto& [raw_key, node] : root) {
     const std::string key(raw_key.str());

@@ -12,18 +12,13 @@
 #include <nlopt.hpp>
 #include <toml++/toml.h>
 
+#include "models/linear/toml_file.hpp"
 #include "models/parameter_error.hpp"
 #include "sweeps/analyze_job.hpp"
 
 namespace vmc {
 
 namespace {
-
-double number(const toml::table& t, const std::string& key, const std::string& where) {
-  const std::optional<double> v = t[key].value<double>();
-  if (!v) throw ParameterError(where + "." + key, "must be a number");
-  return *v;
-}
 
 bool knownOutput(const std::string& name) {
   const auto& names = analyzeOutputNames();
@@ -40,13 +35,7 @@ nlopt::algorithm algorithmOf(const std::string& name) {
 }  // namespace
 
 TuneSpec TuneSpec::load(const std::string& path) {
-  toml::table root;
-  try {
-    root = toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    throw ParameterError("tune spec " + path, "malformed TOML at line " + std::to_string(e.source().begin.line) +
-                                                  ": " + std::string(e.description()));
-  }
+  const toml::table root = parseTomlFile(path, "tune spec");
   TuneSpec s;
   for (const auto& [raw, node] : root) {
     const std::string key(raw.str());
@@ -73,11 +62,11 @@ TuneSpec TuneSpec::load(const std::string& path) {
       const std::string where = "variable[" + std::to_string(i + 1) + "]";
       const toml::table* t = (*vars)[i].as_table();
       if (!t) throw ParameterError(where, "must be a table");
-      TuneVariable v{t->get("name") ? (*t)["name"].value<std::string>().value_or("") : "", number(*t, "from", where),
-                     number(*t, "to", where), 0.0};
+      TuneVariable v{t->get("name") ? (*t)["name"].value<std::string>().value_or("") : "", tomlNumber(*t, "from", where),
+                     tomlNumber(*t, "to", where), 0.0};
       if (!s.base.values.count(v.name)) throw ParameterError(where + ".name", "unknown parameter '" + v.name + "'");
       if (!(v.to > v.from)) throw ParameterError(where + ".to", v.to, "must be > from");
-      v.start = t->get("start") ? number(*t, "start", where) : 0.5 * (v.from + v.to);
+      v.start = t->get("start") ? tomlNumber(*t, "start", where) : 0.5 * (v.from + v.to);
       if (v.start < v.from || v.start > v.to) throw ParameterError(where + ".start", v.start, "must lie in [from, to]");
       s.variables.push_back(v);
     }
@@ -93,7 +82,7 @@ TuneSpec TuneSpec::load(const std::string& path) {
       if (t->get("min") && t->get("max")) throw ParameterError(where, "give min or max, not both");
       c.is_minimum = t->get("min") != nullptr;
       if (!c.is_minimum && !t->get("max")) throw ParameterError(where, "needs min or max");
-      c.bound = number(*t, c.is_minimum ? "min" : "max", where);
+      c.bound = tomlNumber(*t, c.is_minimum ? "min" : "max", where);
       s.constraints.push_back(c);
     }
   const bool maximizes = !s.maximize_variable.empty(), minimizes = !s.minimize_output.empty();

@@ -13,12 +13,7 @@ namespace {
 /// One actuator as a 2-input state space: inputs (tau_d, theta_dot), output the part of tau that
 /// is not Z(0) theta.
 StateSpace realiseActuator(const ActuatorModel& a, double& z_at_zero) {
-  Polynomial den = a.G.den(), g_num = a.G.num(), z_num = a.Z.num();
-  if (!a.G.den().approxEqual(a.Z.den(), 1e-14)) {  // no shared denominator: use the product
-    g_num = a.G.num() * a.Z.den();
-    z_num = a.Z.num() * a.G.den();
-    den = a.G.den() * a.Z.den();
-  }
+  const auto [den, g_num, z_num] = a.commonDenominator();
   z_at_zero = z_num[0] / den[0];
   // (Z - Z(0)) / s has numerator (z_num - Z(0) den) / s: its constant term is zero by construction.
   const Polynomial shifted = z_num - z_at_zero * den;

@@ -58,12 +58,7 @@ ComplexPolynomial multiply(const ComplexPolynomial& a, const ComplexPolynomial& 
 /// the SISO port can change between passive and active.
 std::vector<double> realPartNumeratorCoefficients(const LinearVmcProblem& p) {
   const ActuatorModel& a = p.actuators[0];
-  Polynomial da = a.G.den(), ng = a.G.num(), nz = a.Z.num();
-  if (!a.G.den().approxEqual(a.Z.den(), 1e-14)) {
-    da = a.G.den() * a.Z.den();
-    ng = a.G.num() * a.Z.den();
-    nz = a.Z.num() * a.G.den();
-  }
+  const auto [da, ng, nz] = a.commonDenominator();
   const Polynomial robot{p.robot.stiffness(0, 0), p.robot.damping(0, 0), p.robot.mass(0, 0)};
   const Polynomial vm{p.virtual_model.stiffness(0, 0), p.virtual_model.damping(0, 0)};
   const Polynomial characteristic = robot * da + ng * vm - nz;

@@ -4,6 +4,11 @@
 
 namespace vmc {
 
+ActuatorModel::CommonDenominator ActuatorModel::commonDenominator() const {
+  if (G.den().approxEqual(Z.den(), 1e-14)) return {G.den(), G.num(), Z.num()};
+  return {G.den() * Z.den(), G.num() * Z.den(), Z.num() * G.den()};
+}
+
 ActuatorModel seaNormalized(double ks, double wn, double zn) {
   requirePositive("ks", ks, "spring stiffness, N/m");
   requirePositive("wn", wn, "actuator natural frequency, rad/s");

@@ -23,6 +23,13 @@ struct ActuatorModel {
   /// 1 - G as (den - num) / den: exact where G -> 1 (low frequency), where evaluating 1 - G(s)
   /// in floating point would cancel catastrophically.
   TransferFunction gainDefect() const { return {G.den() - G.num(), G.den()}; }
+
+  /// G = g_num / den and Z = z_num / den over one denominator: the shared one when G and Z have it
+  /// (as every builder here guarantees), else the product of the two.
+  struct CommonDenominator {
+    Polynomial den, g_num, z_num;
+  };
+  CommonDenominator commonDenominator() const;
 };
 
 /// Normalized SEA of eqs 6.2-6.3:

@@ -5,6 +5,8 @@
 
 #include <toml++/toml.h>
 
+#include "models/linear/toml_file.hpp"
+
 #include "models/linear/chapter8.hpp"
 #include "models/parameter_error.hpp"
 
@@ -83,14 +85,7 @@ void mergeTable(ProblemConfig& config, const toml::table& root, const std::strin
 }
 
 void ProblemConfig::mergeFile(const std::string& path) {
-  toml::table root;
-  try {
-    root = toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    const auto& where = e.source().begin;
-    throw ParameterError("config " + path, "malformed TOML at line " + std::to_string(where.line) + ", column " +
-                                               std::to_string(where.column) + ": " + std::string(e.description()));
-  }
+  const toml::table root = parseTomlFile(path, "config");
   mergeTable(*this, root, path);
 }
 
