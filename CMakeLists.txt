@@ -73,16 +73,26 @@ if(MPI_CXX_FOUND)
   target_compile_definitions(vmc_sweeps PRIVATE VMC_WITH_MPI)
 endif()
 
+# Full nonlinear simulation (issue 4): MuJoCo for rigid-body dynamics, SUNDIALS CVODE for time.
+# Debian's mujoco CMake config (2.2.2) lists /usr/include/libqhull_r, which libmujoco-dev does not
+# pull in, so its imported target fails to generate: find the header and library directly.
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
+find_library(MUJOCO_LIBRARY mujoco REQUIRED)
+find_package(SUNDIALS REQUIRED)
+file(GLOB_RECURSE VMC_SIMULATION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/simulation/*.cpp)
+add_library(vmc_simulation ${VMC_SIMULATION_SOURCES})
+target_include_directories(vmc_simulation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(vmc_simulation SYSTEM PUBLIC ${MUJOCO_INCLUDE_DIR})
+target_link_libraries(vmc_simulation PUBLIC vmc_virtual_models ${MUJOCO_LIBRARY} SUNDIALS::cvode_shared
+                      SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared)
+# MJCF robot models: found next to the sources, or where VMC_MODELS_DIR points at run time.
+target_compile_definitions(vmc_simulation PUBLIC VMC_DEFAULT_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models/robots")
+
 # Plots (gnuplot-iostream) and reports (tables, JSON, CSV).
-add_library(vmc_output
-  plots/plot_writer.cpp
-  plots/analysis_plots.cpp
-  plots/sweep_maps.cpp
-  reports/analysis_report.cpp
-  reports/output_directory.cpp
-)
+file(GLOB VMC_OUTPUT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plots/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/reports/*.cpp)
+add_library(vmc_output ${VMC_OUTPUT_SOURCES})
 target_include_directories(vmc_output PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(vmc_output PUBLIC vmc_analysis vmc_virtual_models vmc_sweeps nlohmann_json::nlohmann_json Boost::iostreams Boost::filesystem Boost::system)
+target_link_libraries(vmc_output PUBLIC vmc_analysis vmc_virtual_models vmc_sweeps vmc_simulation nlohmann_json::nlohmann_json Boost::iostreams Boost::filesystem Boost::system)
 
 # Command-line front end.
 file(GLOB VMC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)

@@ -13,6 +13,8 @@ packages=(
   libgtest-dev libbenchmark-dev # tests and benchmarks
   libopenmpi-dev openmpi-bin    # distributed sweeps (mpirun)
   libnlopt-cxx-dev              # gain tuning
+  libsundials-dev               # CVODE: the simulations' integrator
+  libmujoco-dev                 # rigid-body dynamics behind the simulations (MJCF models)
 )
 
 missing=()

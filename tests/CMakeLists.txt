@@ -11,6 +11,8 @@ file(GLOB VMC_TEST_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/virtual_models/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/mechanisms/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/sweeps/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/simulation/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/plots/*.cpp
 )
 add_executable(vmc_tests ${VMC_TEST_SOURCES})
 target_link_libraries(vmc_tests PRIVATE vmc_cli_lib GTest::gtest_main)

@@ -1,0 +1,51 @@
+#include "simulation/engine/ground_contact.hpp"
+
+#include <cmath>
+
+#include "models/parameter_error.hpp"
+
+namespace vmc {
+
+double GroundProfile::height(double x) const {
+  double h = std::tan(slope_rad) * x;
+  for (const auto& s : steps)
+    if (x >= s.x_m) h += s.rise_m;
+  return h;
+}
+
+Eigen::Vector3d GroundProfile::normal(double) const {
+  return Eigen::Vector3d(-std::sin(slope_rad), 0.0, std::cos(slope_rad));
+}
+
+double ContactParameters::damping() const {
+  const double log_e = std::log(restitution);
+  const double zeta = -log_e / std::sqrt(M_PI * M_PI + log_e * log_e);
+  return 2.0 * zeta * std::sqrt(stiffness_n_per_m * reference_mass_kg);
+}
+
+void validate(const ContactParameters& p) {
+  requirePositive("contact.stiffness", p.stiffness_n_per_m, "ground stiffness, N/m");
+  requirePositive("contact.reference_mass", p.reference_mass_kg, "contact reference mass, kg");
+  requireNonNegative("contact.friction", p.friction_coefficient, "Coulomb friction coefficient");
+  requirePositive("contact.slip_velocity", p.slip_velocity_m_s, "friction regularization speed, m/s");
+  if (!(p.restitution > 0.0 && p.restitution <= 1.0))
+    throw ParameterError("contact.restitution", p.restitution, "must be in (0, 1]");
+}
+
+ContactForce groundContactForce(const GroundProfile& ground, const ContactParameters& p, double radius,
+                                const Eigen::Vector3d& pos, const Eigen::Vector3d& vel) {
+  ContactForce f;
+  const Eigen::Vector3d n = ground.normal(pos.x());
+  // Gap measured along the normal from the local ground plane.
+  f.gap_m = (pos.z() - ground.height(pos.x())) * n.z() - radius;
+  const double penetration_rate = -vel.dot(n);
+  f.normal_law_n = p.stiffness_n_per_m * (-f.gap_m) + p.damping() * penetration_rate;
+  if (f.gap_m >= 0.0 || f.normal_law_n <= 0.0) return f;
+  f.normal_n = f.normal_law_n;
+  const Eigen::Vector3d v_t = vel - vel.dot(n) * n;
+  const double reg = std::sqrt(v_t.squaredNorm() + p.slip_velocity_m_s * p.slip_velocity_m_s);
+  f.force_n = f.normal_n * n - p.friction_coefficient * f.normal_n * v_t / reg;
+  return f;
+}
+
+}  // namespace vmc

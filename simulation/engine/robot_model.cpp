@@ -1,0 +1,142 @@
+#include "simulation/engine/robot_model.hpp"
+
+#include <array>
+#include <cstdlib>
+#include <filesystem>
+#include <stdexcept>
+
+namespace vmc {
+
+std::string modelsDirectory() {
+  if (const char* env = std::getenv("VMC_MODELS_DIR"); env && *env) return env;
+  return VMC_DEFAULT_MODELS_DIR;
+}
+
+namespace {
+std::string resolveModelPath(const std::string& name_or_path) {
+  namespace fs = std::filesystem;
+  if (fs::exists(name_or_path)) return name_or_path;
+  const fs::path candidate = fs::path(modelsDirectory()) / (name_or_path + ".xml");
+  if (fs::exists(candidate)) return candidate.string();
+  throw std::runtime_error("model '" + name_or_path + "': no such file, and no " + candidate.string());
+}
+
+std::vector<std::string> names(const mjModel* m, int type, int count, int first) {
+  std::vector<std::string> out;
+  for (int i = first; i < count; ++i) {
+    const char* n = mj_id2name(m, type, i);
+    out.push_back(n ? n : "");
+  }
+  return out;
+}
+}  // namespace
+
+std::shared_ptr<const RobotModel> RobotModel::load(const std::string& name_or_path, bool mujoco_contacts) {
+  const std::string path = resolveModelPath(name_or_path);
+  std::array<char, 1000> error{};
+  mjModel* m = mj_loadXML(path.c_str(), nullptr, error.data(), static_cast<int>(error.size()));
+  if (!m) throw std::runtime_error("model " + path + ": " + error.data());
+  // Our own ground contact replaces MuJoCo's solver; with contacts off and no other constraints,
+  // qacc = M^-1 (qfrc_applied - qfrc_bias) to round-off.
+  if (!mujoco_contacts) m->opt.disableflags |= mjDSBL_CONTACT;
+  m->opt.enableflags |= mjENBL_ENERGY;
+  return std::shared_ptr<const RobotModel>(new RobotModel(m, path));
+}
+
+RobotModel::~RobotModel() { mj_deleteModel(m_); }
+
+double RobotModel::totalMass() const {
+  double mass = 0.0;
+  for (int b = 1; b < m_->nbody; ++b) mass += m_->body_mass[b];
+  return mass;
+}
+
+int RobotModel::jointId(const std::string& joint) const {
+  const int id = mj_name2id(m_, mjOBJ_JOINT, joint.c_str());
+  if (id < 0) throw std::runtime_error("model " + path_ + " has no joint '" + joint + "'");
+  return id;
+}
+int RobotModel::siteId(const std::string& site) const {
+  const int id = mj_name2id(m_, mjOBJ_SITE, site.c_str());
+  if (id < 0) throw std::runtime_error("model " + path_ + " has no site '" + site + "'");
+  return id;
+}
+int RobotModel::bodyId(const std::string& body) const {
+  const int id = mj_name2id(m_, mjOBJ_BODY, body.c_str());
+  if (id < 0) throw std::runtime_error("model " + path_ + " has no body '" + body + "'");
+  return id;
+}
+std::vector<std::string> RobotModel::jointNames() const { return names(m_, mjOBJ_JOINT, m_->njnt, 0); }
+std::vector<std::string> RobotModel::bodyNames() const { return names(m_, mjOBJ_BODY, m_->nbody, 1); }
+std::vector<std::string> RobotModel::siteNames() const { return names(m_, mjOBJ_SITE, m_->nsite, 0); }
+
+std::vector<ContactPointSpec> RobotModel::contactPoints(const std::vector<std::string>& sites) const {
+  std::vector<ContactPointSpec> out;
+  for (const auto& s : sites) {
+    const int id = siteId(s);
+    out.push_back({s, id, m_->site_size[3 * id]});
+  }
+  return out;
+}
+
+RobotData::RobotData(std::shared_ptr<const RobotModel> model) : model_(std::move(model)), d_(mj_makeData(model_->mj())) {
+  if (!d_) throw std::runtime_error("MuJoCo could not allocate data for " + model_->path());
+}
+RobotData::~RobotData() { mj_deleteData(d_); }
+
+void RobotData::setState(const Eigen::VectorXd& qpos, const Eigen::VectorXd& qvel) {
+  const mjModel* m = model_->mj();
+  Eigen::Map<Eigen::VectorXd>(d_->qpos, m->nq) = qpos;
+  Eigen::Map<Eigen::VectorXd>(d_->qvel, m->nv) = qvel;
+  mj_fwdPosition(m, d_);  // kinematics, com, crb + factorM
+  mj_fwdVelocity(m, d_);  // bias forces (rne with zero acceleration)
+}
+
+Eigen::VectorXd RobotData::accelerations(const Eigen::VectorXd& generalized_force) {
+  const mjModel* m = model_->mj();
+  Eigen::Map<Eigen::VectorXd>(d_->qfrc_applied, m->nv) = generalized_force;
+  mju_zero(d_->xfrc_applied, 6 * m->nbody);  // never cleared by MuJoCo
+  mju_zero(d_->ctrl, m->nu);
+  mj_fwdActuation(m, d_);
+  mj_fwdAcceleration(m, d_);
+  mj_fwdConstraint(m, d_);  // no active constraints: qacc = qacc_smooth
+  return Eigen::Map<const Eigen::VectorXd>(d_->qacc, m->nv);
+}
+
+Eigen::MatrixXd RobotData::massMatrix() const {
+  const mjModel* m = model_->mj();
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> h(m->nv, m->nv);
+  mj_fullM(m, h.data(), d_->qM);  // MuJoCo 2.2 signature
+  return h;
+}
+
+Eigen::VectorXd RobotData::biasForces() const {
+  return Eigen::Map<const Eigen::VectorXd>(d_->qfrc_bias, model_->nv());
+}
+
+Eigen::Vector3d RobotData::sitePosition(int site) const { return Eigen::Map<const Eigen::Vector3d>(d_->site_xpos + 3 * site); }
+Eigen::Vector3d RobotData::bodyPosition(int body) const { return Eigen::Map<const Eigen::Vector3d>(d_->xpos + 3 * body); }
+
+Eigen::MatrixXd RobotData::siteJacobian(int site) const {
+  const mjModel* m = model_->mj();
+  Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> jac(3, m->nv);
+  mj_jacSite(m, d_, jac.data(), nullptr, site);
+  return jac;
+}
+
+double RobotData::kineticEnergy() const {
+  const mjModel* m = model_->mj();
+  Eigen::VectorXd hv(m->nv);
+  mj_mulM(m, d_, hv.data(), d_->qvel);
+  return 0.5 * Eigen::Map<const Eigen::VectorXd>(d_->qvel, m->nv).dot(hv);
+}
+
+double RobotData::gravityPotential() const {
+  const mjModel* m = model_->mj();
+  double u = 0.0;
+  for (int b = 1; b < m->nbody; ++b)
+    u -= m->body_mass[b] * mju_dot3(m->opt.gravity, d_->xipos + 3 * b);
+  return u;
+}
+
+}  // namespace vmc

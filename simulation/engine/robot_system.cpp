@@ -1,0 +1,216 @@
+#include "simulation/engine/robot_system.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "simulation/engine/configuration.hpp"
+
+namespace vmc {
+
+RobotSystem::RobotSystem(RobotSetup setup, Controller& controller)
+    : setup_(std::move(setup)), controller_(controller), data_(setup_.model) {
+  const RobotModel& m = *setup_.model;
+  nv_ = m.nv();
+  const std::vector<std::string> joints = controller_.actuatedJoints();
+  if (joints.size() != setup_.actuators.size())
+    throw std::invalid_argument("controller drives " + std::to_string(joints.size()) + " joints but " +
+                                std::to_string(setup_.actuators.size()) + " actuators are given");
+  int next_state = 2 * nv_;
+  for (size_t i = 0; i < joints.size(); ++i) {
+    if (setup_.actuators[i].joint.empty()) setup_.actuators[i].joint = joints[i];
+    if (setup_.actuators[i].joint != joints[i])
+      throw std::invalid_argument("actuator " + std::to_string(i) + " is for joint '" + setup_.actuators[i].joint +
+                                  "', the controller expects '" + joints[i] + "'");
+    validate(setup_.actuators[i]);
+    actuator_dof_.push_back(m.dofAddress(joints[i]));
+    actuator_qpos_.push_back(m.qposAddress(joints[i]));
+    actuator_state_.push_back(next_state);
+    next_state += setup_.actuators[i].stateCount();
+  }
+  integrals_ = next_state;
+  contacts_ = m.contactPoints(setup_.contact_sites);
+  validate(setup_.contact);
+  if (!setup_.pitch_joint.empty()) {
+    pitch_qpos_ = m.qposAddress(setup_.pitch_joint);
+    pitch_dof_ = m.dofAddress(setup_.pitch_joint);
+  }
+  if (!setup_.attitude_joint.empty()) {
+    if (m.mj()->jnt_type[m.jointId(setup_.attitude_joint)] != mjJNT_FREE)
+      throw std::invalid_argument("attitude joint '" + setup_.attitude_joint + "' is not a free joint");
+    attitude_qpos_ = m.qposAddress(setup_.attitude_joint) + 3;
+    attitude_dof_ = m.dofAddress(setup_.attitude_joint) + 3;
+  }
+  anchor_ = Eigen::Map<const Eigen::VectorXd>(m.mj()->qpos0, m.nq());
+}
+
+Eigen::VectorXd RobotSystem::qpos(const Eigen::VectorXd& y) const {
+  return configurationFromOffset(model().mj(), anchor_, y.head(nv_));
+}
+
+bool RobotSystem::offsetLarge(const Eigen::VectorXd& y) const {
+  const mjModel* m = model().mj();
+  for (int j = 0; j < m->njnt; ++j) {
+    const int rot = m->jnt_type[j] == mjJNT_FREE ? m->jnt_dofadr[j] + 3 : m->jnt_type[j] == mjJNT_BALL ? m->jnt_dofadr[j] : -1;
+    if (rot >= 0 && y.segment<3>(rot).norm() > 0.5) return true;
+  }
+  return false;
+}
+
+Eigen::VectorXd RobotSystem::initialState(const Eigen::VectorXd& qpos, const Eigen::VectorXd& qvel, const Eigen::VectorXd& torque) {
+  anchor_ = qpos;
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(stateSize());
+  y.segment(nv_, nv_) = qvel;
+  for (size_t i = 0; i < setup_.actuators.size(); ++i) {
+    const double tau = torque.size() ? torque(i) : 0.0;
+    actuatorInitialState(setup_.actuators[i], tau, qpos(actuator_qpos_[i]), qvel(actuator_dof_[i]), y.data() + actuator_state_[i]);
+  }
+  return y;
+}
+
+Eigen::VectorXd RobotSystem::recentre(const Eigen::VectorXd& y) {
+  anchor_ = qpos(y);
+  Eigen::VectorXd out = y;
+  out.head(nv_).setZero();
+  return out;
+}
+
+void RobotSystem::setKinematics(const Eigen::VectorXd& y) { data_.setState(qpos(y), y.segment(nv_, nv_)); }
+
+std::vector<ContactForce> RobotSystem::contactForces() {
+  std::vector<ContactForce> out;
+  out.reserve(contacts_.size());
+  const Eigen::VectorXd qvel = Eigen::Map<const Eigen::VectorXd>(data_.mj()->qvel, nv_);
+  for (const auto& c : contacts_) {
+    const Eigen::Vector3d v = data_.siteJacobian(c.site_id) * qvel;
+    out.push_back(groundContactForce(setup_.ground, setup_.contact, c.radius_m, data_.sitePosition(c.site_id), v));
+  }
+  return out;
+}
+
+Sensors RobotSystem::readSensors(double t, const std::vector<ContactForce>& contacts) const {
+  const mjData* d = data_.mj();
+  Sensors s;
+  s.t_s = t;
+  const int n = static_cast<int>(actuator_qpos_.size());
+  s.joint_angles_rad.resize(n);
+  s.joint_rates_rad_s.resize(n);
+  for (int i = 0; i < n; ++i) {
+    s.joint_angles_rad(i) = d->qpos[actuator_qpos_[i]];
+    s.joint_rates_rad_s(i) = d->qvel[actuator_dof_[i]];
+  }
+  if (pitch_qpos_ >= 0) {
+    s.body_pitch_rad = d->qpos[pitch_qpos_];
+    s.body_pitch_rate_rad_s = d->qvel[pitch_dof_];
+  }
+  if (attitude_qpos_ >= 0) {
+    s.body_attitude = Eigen::Map<const Eigen::Vector4d>(d->qpos + attitude_qpos_);
+    s.body_gyro_rad_s = Eigen::Map<const Eigen::Vector3d>(d->qvel + attitude_dof_);
+  }
+  for (const auto& c : contacts) s.foot_contact.push_back(c.normal_n > setup_.contact_switch_threshold_n);
+  return s;
+}
+
+PlantSnapshot RobotSystem::evaluate(double t, const Eigen::VectorXd& y, const Command* held) {
+  setKinematics(y);
+  PlantSnapshot p;
+  p.contacts = contactForces();
+  p.sensors = readSensors(t, p.contacts);
+  p.command = held ? *held : controller_.evaluate(p.sensors);
+  const int n = static_cast<int>(setup_.actuators.size());
+  if (p.command.torque_n_m.size() != n)
+    throw std::logic_error("controller returned " + std::to_string(p.command.torque_n_m.size()) + " torques for " +
+                           std::to_string(n) + " joints");
+  p.qpos = Eigen::Map<const Eigen::VectorXd>(data_.mj()->qpos, model().nq());
+  p.qvel = y.segment(nv_, nv_);
+  Eigen::VectorXd force = Eigen::VectorXd::Zero(nv_);
+  p.limited_torque.resize(n);
+  p.applied_torque.resize(n);
+  p.saturated.assign(n, false);
+  for (int i = 0; i < n; ++i) {
+    const auto& a = setup_.actuators[i];
+    const double theta = p.qpos(actuator_qpos_[i]), rate = p.qvel(actuator_dof_[i]);
+    bool sat = false;
+    p.limited_torque(i) = limitedCommand(a, p.command.torque_n_m(i), rate, &sat);
+    p.saturated[i] = sat;
+    const double* x = y.data() + actuator_state_[i];
+    p.applied_torque(i) = actuatorTorque(a, x, p.limited_torque(i), theta);
+    force(actuator_dof_[i]) += p.applied_torque(i);
+    p.actuator_power_w += p.applied_torque(i) * rate;
+    p.motor_power_w += motorPower(a, x, p.limited_torque(i), theta, rate);
+    p.actuator_energy_j += actuatorStoredEnergy(a, x, p.limited_torque(i), theta);
+  }
+  for (size_t c = 0; c < contacts_.size(); ++c) {
+    if (!p.contacts[c].in_contact()) continue;
+    const Eigen::MatrixXd jac = data_.siteJacobian(contacts_[c].site_id);
+    force += jac.transpose() * p.contacts[c].force_n;
+    p.contact_power_w += p.contacts[c].force_n.dot(jac * p.qvel);
+  }
+  p.kinetic_j = data_.kineticEnergy();
+  p.gravity_potential_j = data_.gravityPotential();
+  p.qacc = data_.accelerations(force);
+  return p;
+}
+
+bool RobotSystem::derivatives(double t, const Eigen::VectorXd& y, const Command* held, Eigen::VectorXd& ydot, std::string* failure) {
+  if (!y.allFinite()) {
+    if (failure) *failure = "non-finite state (NaN or inf) at t = " + std::to_string(t) + " s";
+    return false;
+  }
+  const PlantSnapshot p = evaluate(t, y, held);
+  ydot.resize(stateSize());
+  ydot.head(nv_) = offsetRate(model().mj(), y.head(nv_), p.qvel);
+  ydot.segment(nv_, nv_) = p.qacc;
+  for (size_t i = 0; i < setup_.actuators.size(); ++i)
+    actuatorDerivative(setup_.actuators[i], y.data() + actuator_state_[i], p.limited_torque(i),
+                       p.qpos(actuator_qpos_[i]), p.qvel(actuator_dof_[i]), ydot.data() + actuator_state_[i]);
+  ydot(integrals_ + 0) = p.command.virtual_dissipation_w;
+  ydot(integrals_ + 1) = p.actuator_power_w;
+  ydot(integrals_ + 2) = p.contact_power_w;
+  if (!p.qacc.allFinite()) {
+    if (failure) *failure = "non-finite accelerations at t = " + std::to_string(t) + " s";
+    return false;
+  }
+  return true;
+}
+
+void RobotSystem::roots(double, const Eigen::VectorXd& y, Eigen::VectorXd& g) {
+  setKinematics(y);
+  const std::vector<ContactForce> f = contactForces();
+  g.resize(rootCount());
+  for (size_t c = 0; c < f.size(); ++c) {
+    g(2 * c) = f[c].gap_m;
+    g(2 * c + 1) = f[c].normal_law_n;
+  }
+}
+
+long RobotSystem::contactMode(double, const Eigen::VectorXd& y) {
+  setKinematics(y);
+  long mode = 0;
+  const std::vector<ContactForce> f = contactForces();
+  for (size_t c = 0; c < f.size(); ++c)
+    if (f[c].in_contact()) mode |= 1L << c;
+  return mode;
+}
+
+Sensors RobotSystem::sensors(double t, const Eigen::VectorXd& y) {
+  setKinematics(y);
+  return readSensors(t, contactForces());
+}
+
+PlantSnapshot RobotSystem::snapshot(double t, const Eigen::VectorXd& y, const Command* held) { return evaluate(t, y, held); }
+
+double RobotSystem::lyapunov(double t, const Eigen::VectorXd& y, const Command* held) {
+  const PlantSnapshot p = evaluate(t, y, held);
+  // The virtual energies belong to the state, not to a held sample: evaluate them now.
+  const double virtual_energy = held ? controller_.evaluate(p.sensors).virtual_energy_j : p.command.virtual_energy_j;
+  return p.kinetic_j + p.gravity_potential_j + virtual_energy + p.actuator_energy_j;
+}
+
+double RobotSystem::lyapunovRate(double t, const Eigen::VectorXd& y, const Command* held) {
+  Eigen::VectorXd ydot;
+  if (!derivatives(t, y, held, ydot, nullptr)) return std::nan("");
+  const double h = 1e-6;
+  return (lyapunov(t + h, y + h * ydot, held) - lyapunov(t - h, y - h * ydot, held)) / (2.0 * h);
+}
+
+}  // namespace vmc

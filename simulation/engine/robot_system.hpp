@@ -1,0 +1,100 @@
+#pragma once
+// The plant a simulation integrates: rigid-body dynamics (MuJoCo), the actuators' own states,
+// the ground contact, and the sensors a controller reads (the Drake-style System; the state
+// vector is its Context).
+//
+// State vector y = [ offset (nv) | qvel (nv) | actuator states | 3 energy integrals ]
+//   offset: tangent-space displacement from an anchor configuration (configuration.hpp)
+//   integrals: virtual-damper dissipation, actuator work on the robot, contact work (J) - the
+//   terms of the chapter-5 energy audit, integrated to the integrator's accuracy.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "simulation/controllers/controller.hpp"
+#include "simulation/engine/ground_contact.hpp"
+#include "simulation/engine/joint_actuators.hpp"
+#include "simulation/engine/robot_model.hpp"
+
+namespace vmc {
+
+struct RobotSetup {
+  std::shared_ptr<const RobotModel> model;
+  std::vector<JointActuatorSpec> actuators;  ///< one per Controller::actuatedJoints(), same order
+  std::vector<std::string> contact_sites;
+  GroundProfile ground;
+  ContactParameters contact;
+  std::string pitch_joint;                   ///< boom hinge read as the pitch sensor ("" = none)
+  std::string attitude_joint;                ///< free joint read by the attitude sensor ("" = none)
+  double contact_switch_threshold_n = 1.0;
+};
+
+/// Everything about one instant that a trace records.
+struct PlantSnapshot {
+  Sensors sensors;
+  Command command;
+  Eigen::VectorXd qpos, qvel, qacc;
+  Eigen::VectorXd limited_torque, applied_torque;  ///< per actuator
+  std::vector<bool> saturated;
+  std::vector<ContactForce> contacts;
+  double kinetic_j = 0.0, gravity_potential_j = 0.0, actuator_energy_j = 0.0;
+  double actuator_power_w = 0.0, motor_power_w = 0.0, contact_power_w = 0.0;
+};
+
+class RobotSystem {
+ public:
+  RobotSystem(RobotSetup setup, Controller& controller);
+
+  int stateSize() const { return integrals_ + kIntegrals; }
+  int rootCount() const { return 2 * static_cast<int>(contacts_.size()); }
+  const RobotSetup& setup() const { return setup_; }
+  const RobotModel& model() const { return *setup_.model; }
+  Controller& controller() { return controller_; }
+  static constexpr int kIntegrals = 3;
+  int integralIndex() const { return integrals_; }
+
+  /// y for a configuration and velocity, actuators at rest holding `torque` (empty: zero);
+  /// makes qpos the anchor.
+  Eigen::VectorXd initialState(const Eigen::VectorXd& qpos, const Eigen::VectorXd& qvel, const Eigen::VectorXd& torque);
+  /// Moves the anchor to the current configuration and returns the equivalent y (offset 0).
+  Eigen::VectorXd recentre(const Eigen::VectorXd& y);
+
+  Eigen::VectorXd qpos(const Eigen::VectorXd& y) const;
+  /// True when a rotational offset has grown past 0.5 rad: time to recentre (J_r^-1 is singular
+  /// at 2 pi and its series loses accuracy long before).
+  bool offsetLarge(const Eigen::VectorXd& y) const;
+
+  /// dy/dt. held: the sampled controller's command (zero-order hold); nullptr: evaluate the
+  /// controller now (continuous control). Returns false with `failure` set on a bad state.
+  bool derivatives(double t, const Eigen::VectorXd& y, const Command* held, Eigen::VectorXd& ydot, std::string* failure);
+  /// Per contact point: the gap, and the normal law k d + c d' (both continuous in y).
+  void roots(double t, const Eigen::VectorXd& y, Eigen::VectorXd& g);
+
+  Sensors sensors(double t, const Eigen::VectorXd& y);
+  PlantSnapshot snapshot(double t, const Eigen::VectorXd& y, const Command* held);
+  /// Chapter 5: V = 1/2 qd^T H qd + gravity potential + virtual energies + actuator energies.
+  double lyapunov(double t, const Eigen::VectorXd& y, const Command* held);
+  /// dV/dt along the flow: central difference of V along (1, dy/dt), step ~ 1e-6 s.
+  double lyapunovRate(double t, const Eigen::VectorXd& y, const Command* held);
+  /// Contact mode bits (which points are pressing), for the Jacobian cache.
+  long contactMode(double t, const Eigen::VectorXd& y);
+
+ private:
+  void setKinematics(const Eigen::VectorXd& y);
+  std::vector<ContactForce> contactForces();
+  Sensors readSensors(double t, const std::vector<ContactForce>& contacts) const;
+  PlantSnapshot evaluate(double t, const Eigen::VectorXd& y, const Command* held);
+
+  RobotSetup setup_;
+  Controller& controller_;
+  RobotData data_;
+  std::vector<ContactPointSpec> contacts_;
+  std::vector<int> actuator_dof_, actuator_qpos_, actuator_state_;
+  std::vector<int> sensed_qpos_, sensed_dof_;
+  int pitch_qpos_ = -1, pitch_dof_ = -1, attitude_qpos_ = -1, attitude_dof_ = -1;
+  int nv_ = 0, integrals_ = 0;
+  Eigen::VectorXd anchor_;
+};
+
+}  // namespace vmc

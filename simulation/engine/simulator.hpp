@@ -1,0 +1,67 @@
+#pragma once
+// Runs a RobotSystem under its controller through time with CVODE and records a trace.
+//
+// Control modes:
+//  sampled     the controller runs every control_period_s and its command is held (zero-order
+//              hold, as on the robot's computer). Efficient path: CVODE stops exactly at each
+//              tick and restarts there (the held torque jumps), re-using a Jacobian younger than
+//              jacobian_max_age_s from the same contact mode. `naive` keeps CVODE's history across
+//              the jumps instead (stops only): many error-test failures, for comparison.
+//  continuous  the controller's force law is evaluated inside the right-hand side; its discrete
+//              state (state machine) still advances at the control ticks, with a restart only
+//              when it changes.
+// Contact touchdown / lift-off are located as roots and restart the integrator (the contact force
+// law kinks there).
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "simulation/engine/cvode_integrator.hpp"
+#include "simulation/engine/robot_system.hpp"
+#include "simulation/trace.hpp"
+
+namespace vmc {
+
+enum class ControlMode { kSampled, kContinuous };
+
+struct SimulationOptions {
+  double t_end_s = 5.0;
+  ControlMode control = ControlMode::kSampled;
+  double control_period_s = 0.001;
+  double trace_period_s = 0.005;      ///< rounded to a multiple of the control period
+  bool naive_sampling = false;        ///< sampled mode without restarts (benchmark reference)
+  bool energy_audit = true;           ///< V and dV/dt in the trace (costs a few evaluations per row)
+  IntegratorOptions integrator;
+  std::function<void(double fraction_done)> progress;
+  /// Ends the run early (not a failure) when it returns a reason, e.g. "fell: hip below 0.25 m".
+  std::function<std::string(const PlantSnapshot&)> stop_condition;
+  /// Extra trace columns from a snapshot (scenario-specific, e.g. body height above the ground).
+  std::vector<std::string> extra_columns;
+  std::function<std::vector<double>(const PlantSnapshot&)> extra_values;
+  std::vector<std::string> trace_points;  ///< bodies or sites whose world x, z go in the trace
+};
+
+void validate(const SimulationOptions& o);
+
+struct ContactEvent {
+  double t_s = 0.0;
+  std::string site;
+  bool touchdown = true;  ///< false: lift-off
+};
+
+struct SimulationResult {
+  TraceTable trace;
+  bool complete = false;       ///< reached t_end (or a stop condition) without integrator failure
+  std::string failure;         ///< why it ended early: time and cause
+  std::string stop_reason;     ///< set when the stop condition ended the run
+  double t_reached_s = 0.0;
+  double wall_s = 0.0;
+  IntegratorStats stats;
+  std::vector<ContactEvent> events;
+};
+
+SimulationResult simulate(RobotSystem& system, const Eigen::VectorXd& qpos0, const Eigen::VectorXd& qvel0,
+                          const SimulationOptions& options);
+
+}  // namespace vmc
