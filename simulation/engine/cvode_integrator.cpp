@@ -171,7 +171,13 @@ void CvodeIntegrator::restart(double t, const Eigen::VectorXd& y, long mode) {
     started_ = true;
   } else {
     finished_.add(cvodeCounters());
+    // A restart forgets the step size; starting again from CVODE's tiny estimate costs several
+    // steps per control tick. The last accepted step is a good first guess (the dynamics did not
+    // change, only the held input jumped); CVODE still shrinks it if the error test fails.
+    double h_last = 0.0;
+    CVodeGetLastStep(cvode_, &h_last);
     check(CVodeReInit(cvode_, t, vec(y_vec_)), "CVodeReInit");
+    if (options_.reuse_step_size && h_last > 0.0) CVodeSetInitStep(cvode_, h_last);
     ++restarts_;
   }
   fresh_restart_ = true;

@@ -24,6 +24,7 @@ struct IntegratorOptions {
   long max_steps_per_call = 100000;   ///< CVODE's mxstep (default 500 is too few for long runs)
   double max_step_s = 0.0;            ///< 0: no limit
   double jacobian_max_age_s = 0.02;   ///< cache reuse window after restarts (0: never reuse)
+  bool reuse_step_size = false;       ///< first step after a restart = the last accepted one
 };
 
 void validate(const IntegratorOptions& o);

@@ -34,7 +34,7 @@ struct ContactParameters {
   double restitution = 0.2;          ///< in (0, 1]
   double reference_mass_kg = 5.0;    ///< m_ref of the damping above
   double friction_coefficient = 0.8; ///< mu
-  double slip_velocity_m_s = 0.01;   ///< v_reg: friction reaches 1/sqrt(2) of mu f_n at this slip speed
+  double slip_velocity_m_s = 0.001;  ///< v_reg: friction reaches 1/sqrt(2) of mu f_n at this slip speed (creep below it)
   double damping() const;            ///< c (N s/m)
 };
 

@@ -1,0 +1,19 @@
+#pragma once
+// The second opinion (`vmc sim --engine mujoco`): the same MJCF model and the same controller,
+// stepped by MuJoCo's own integrator with its own contact solver (the model's floor and foot
+// geoms) at the control period, the controller sampled every step (zero-order hold), the
+// actuator states advanced alongside. Writes the same trace contract as the CVODE engine.
+
+#include "simulation/engine/robot_system.hpp"
+#include "simulation/engine/simulator.hpp"
+
+namespace vmc {
+
+/// setup.model may have been loaded with contacts off: the model is reloaded from its path with
+/// MuJoCo's contacts on. options.control_period_s becomes MuJoCo's timestep; the ground profile
+/// and contact parameters of setup are not used (MuJoCo's floor geom and solref apply) except
+/// the contact switch threshold. dV/dt is reported as NaN (no continuous state to differentiate).
+SimulationResult simulateMujoco(const RobotSetup& setup, Controller& controller, const Eigen::VectorXd& qpos0,
+                                const Eigen::VectorXd& qvel0, const SimulationOptions& options);
+
+}  // namespace vmc

@@ -1,0 +1,74 @@
+#pragma once
+// A named experiment `vmc sim SCENARIO` runs: a robot, a controller, an initial state, and the
+// criteria that say whether it did what the thesis (or our extension) claims.
+//
+// A Scenario is immutable; build() makes a fresh ScenarioSetup (owning its controller) for one
+// run, so sweeps can run many in parallel. Numeric parameters (walking parameters, gains) are
+// named, documented with units and overridable, which is what sweeps and tuning vary.
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "plots/simulation_plots.hpp"
+#include "simulation/controllers/controller.hpp"
+#include "simulation/engine/robot_system.hpp"
+#include "simulation/engine/simulator.hpp"
+
+namespace vmc {
+
+struct Criterion {
+  std::string name;
+  double value = 0.0;
+  std::string limit;  ///< human-readable, e.g. ">= 8", "<= 0.04 m", "in [0.5, 0.7] m/s"
+  bool pass = false;
+};
+
+/// Helpers that state a limit and judge it in one place.
+Criterion atLeast(const std::string& name, double value, double min, const std::string& unit = "");
+Criterion atMost(const std::string& name, double value, double max, const std::string& unit = "");
+Criterion within(const std::string& name, double value, double lo, double hi, const std::string& unit = "");
+
+struct ScenarioEvaluation {
+  std::vector<Criterion> criteria;
+  std::vector<std::pair<std::string, double>> metrics;  ///< in report order
+};
+
+struct ScenarioParameter {
+  double value = 0.0;
+  std::string unit, doc;
+};
+using ScenarioParameters = std::map<std::string, ScenarioParameter>;
+
+struct ScenarioSetup {
+  RobotSetup robot;
+  std::unique_ptr<Controller> controller;
+  Eigen::VectorXd qpos0, qvel0;
+  SimulationOptions options;           ///< t_end, control mode, trace points, stop condition ...
+  std::string default_actuator = "ideal";
+  std::function<ScenarioEvaluation(const SimulationResult&)> evaluate;
+  std::vector<TraceFigureSpec> figures;
+  std::vector<StickFigureSpec> sticks;
+};
+
+class Scenario {
+ public:
+  virtual ~Scenario() = default;
+  virtual std::string name() const = 0;
+  virtual std::string summary() const = 0;  ///< one line for --help
+  virtual ScenarioParameters parameters() const = 0;  ///< defaults
+  /// Throws ParameterError naming the parameter for an invalid value.
+  virtual ScenarioSetup build(const ScenarioParameters& params) const = 0;
+};
+
+/// Every scenario `vmc sim` knows, in --help order.
+const std::vector<std::unique_ptr<Scenario>>& scenarioRegistry();
+/// Throws ParameterError("scenario", ...) listing the known names.
+const Scenario& findScenario(const std::string& name);
+
+/// Merges overrides into the defaults; an unknown name throws ParameterError naming it.
+ScenarioParameters withOverrides(const ScenarioParameters& defaults, const std::map<std::string, double>& overrides);
+
+}  // namespace vmc

@@ -1,0 +1,33 @@
+#include "simulation/scenarios/scenario_runner.hpp"
+
+#include "simulation/engine/mujoco_stepper.hpp"
+
+namespace vmc {
+
+ScenarioRun runScenario(const Scenario& scenario, const ScenarioRunOptions& o) {
+  ScenarioSetup setup = scenario.build(withOverrides(scenario.parameters(), o.overrides));
+  const std::string actuator = o.actuator.empty() ? setup.default_actuator : o.actuator;
+  const ActuatorKind kind = parseActuatorKind("--actuator", actuator);
+  for (auto& a : setup.robot.actuators) a.kind = kind;
+  if (o.t_end_s > 0.0) setup.options.t_end_s = o.t_end_s;
+  if (o.control) setup.options.control = *o.control;
+  if (o.relative_tolerance > 0.0) setup.options.integrator.relative_tolerance = o.relative_tolerance;
+  setup.options.progress = o.progress;
+
+  ScenarioRun run;
+  run.scenario = scenario.name();
+  if (o.engine == SimulationEngine::kMujoco) {
+    run.sim = simulateMujoco(setup.robot, *setup.controller, setup.qpos0, setup.qvel0, setup.options);
+  } else {
+    RobotSystem system(setup.robot, *setup.controller);
+    run.sim = simulate(system, setup.qpos0, setup.qvel0, setup.options);
+  }
+  run.evaluation = setup.evaluate(run.sim);
+  run.pass = run.sim.complete;
+  for (const auto& c : run.evaluation.criteria) run.pass = run.pass && c.pass;
+  run.figures = setup.figures;
+  run.sticks = setup.sticks;
+  return run;
+}
+
+}  // namespace vmc

@@ -1,0 +1,35 @@
+#pragma once
+// Runs one scenario on the chosen engine with the chosen actuators and judges it.
+
+#include <map>
+#include <optional>
+#include <string>
+
+#include "simulation/scenarios/scenario.hpp"
+
+namespace vmc {
+
+enum class SimulationEngine { kCvode, kMujoco };
+
+struct ScenarioRunOptions {
+  double t_end_s = 0.0;             ///< 0: the scenario's own duration
+  std::string actuator;             ///< "" (scenario default), ideal, sea, bandlimited: every joint
+  SimulationEngine engine = SimulationEngine::kCvode;
+  std::optional<ControlMode> control;     ///< default: the scenario's (sampled at 1 kHz)
+  double relative_tolerance = 0.0;  ///< 0: the scenario's
+  std::map<std::string, double> overrides;  ///< scenario parameters
+  std::function<void(double)> progress;
+};
+
+struct ScenarioRun {
+  std::string scenario;
+  SimulationResult sim;
+  ScenarioEvaluation evaluation;
+  bool pass = false;  ///< the run completed and every criterion passed
+  std::vector<TraceFigureSpec> figures;
+  std::vector<StickFigureSpec> sticks;
+};
+
+ScenarioRun runScenario(const Scenario& scenario, const ScenarioRunOptions& options);
+
+}  // namespace vmc
