@@ -52,7 +52,8 @@ std::string panelCommands(const Panel& p) {
 }
 
 std::string figureScript(const Figure& f) {
-  const int height = f.script.empty() ? 330 * static_cast<int>(f.panels.size()) + 40 : 700;
+  const int width = f.width_px > 0 ? f.width_px : 1000;
+  const int height = f.height_px > 0 ? f.height_px : f.script.empty() ? 330 * static_cast<int>(f.panels.size()) + 40 : 700;
   std::ostringstream body;
   body << "set datafile separator ','\n";
   if (!f.script.empty()) body << "reset\nset datafile separator ','\nset termoption noenhanced\n" << f.script << "\n";
@@ -61,9 +62,9 @@ std::string figureScript(const Figure& f) {
   if (f.panels.size() > 1) body << "unset multiplot\n";
   std::ostringstream g;
   g << "# " << f.name << ": written by vmc; run `gnuplot " << f.name << ".gp` in this folder to redraw\n";
-  g << "set terminal pngcairo size 1000," << height << " font 'Sans,10'\nset output '" << f.name << ".png'\n"
+  g << "set terminal pngcairo size " << width << "," << height << " font 'Sans,10'\nset output '" << f.name << ".png'\n"
     << body.str() << "set output\n";
-  g << "set terminal svg size 1000," << height << " dynamic font 'Sans,10'\nset output '" << f.name << ".svg'\n"
+  g << "set terminal svg size " << width << "," << height << " dynamic font 'Sans,10'\nset output '" << f.name << ".svg'\n"
     << body.str() << "set output\n";
   return g.str();
 }

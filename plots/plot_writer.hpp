@@ -39,6 +39,7 @@ struct Figure {
   std::string name;    ///< file stem: NAME.gp, NAME.png, NAME.svg
   std::vector<Panel> panels;  ///< stacked vertically
   std::string script = "";  ///< if set, gnuplot commands drawing the figure instead of the panels (e.g. splot maps)
+  int width_px = 0, height_px = 0;  ///< image size; 0: 1000 wide, as tall as the panels need (700 for a script)
 };
 
 /// Renders every figure with one gnuplot process; throws std::runtime_error naming the figure
