@@ -9,6 +9,7 @@
 #include "cli/forces_trot_support_command.hpp"
 #include "cli/locus_command.hpp"
 #include "cli/saturation_command.hpp"
+#include "cli/sim_command.hpp"
 #include "cli/sweep_command.hpp"
 #include "cli/tune_command.hpp"
 #include "models/parameter_error.hpp"
@@ -28,6 +29,7 @@ int main(int argc, char** argv) {
   CLI::App* saturation = app.add_subcommand("saturation", "Static virtual actuator saturation (thesis 6.1)");
   saturation->require_subcommand(1);
   commands.push_back(std::make_unique<vmc::cli::SaturationSingleLegCommand>(*saturation));
+  commands.push_back(std::make_unique<vmc::cli::SimCommand>(app));
   commands.push_back(std::make_unique<vmc::cli::SweepCommand>(app));
   commands.push_back(std::make_unique<vmc::cli::TuneCommand>(app));
   try {

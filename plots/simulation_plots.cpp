@@ -332,7 +332,7 @@ size_t snapshotCount(double duration_s, double period_s) {
 }
 
 TraceFigureSpec energyFigureSpec(const TraceTable& trace, const std::string& name) {
-  TraceFigureSpec spec{name, "Lyapunov energy audit (chapter 5): V = virtual spring energy + robot kinetic energy", 3, {}};
+  TraceFigureSpec spec{name, "Lyapunov energy audit (chapter 5): V = kinetic + gravity potential + virtual spring and force potentials + actuator energy", 3, {}};
   if (trace.has("V_j")) spec.panels.push_back({"Lyapunov function V", "V (J)", {{"V_j", "V", false}}});
   TracePanel rates{"Rate of V against the power the virtual dampers dissipate", "power (W)", {}};
   if (trace.has("dVdt_w")) rates.series.push_back({"dVdt_w", "dV/dt", false});

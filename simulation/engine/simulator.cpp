@@ -2,6 +2,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 
 #include "models/parameter_error.hpp"
 #include "simulation/engine/trace_recorder.hpp"
@@ -93,7 +95,9 @@ SimulationResult simulate(RobotSystem& sys, const Eigen::VectorXd& qpos0, const 
     while (true) {
       const CvodeIntegrator::Result r = integrator.advance(t_next, sampled);
       if (r.status == CvodeIntegrator::Status::kFailed) {
-        result.failure = "integrator failed at t = " + std::to_string(r.t) + " s: " + r.failure;
+        std::ostringstream when;
+        when << std::setprecision(9) << r.t;
+        result.failure = "integrator failed at t = " + when.str() + " s: " + r.failure;
         result.t_reached_s = r.t;
         ok = false;
         break;

@@ -12,6 +12,7 @@ ScenarioRun runScenario(const Scenario& scenario, const ScenarioRunOptions& o) {
   if (o.t_end_s > 0.0) setup.options.t_end_s = o.t_end_s;
   if (o.control) setup.options.control = *o.control;
   if (o.relative_tolerance > 0.0) setup.options.integrator.relative_tolerance = o.relative_tolerance;
+  if (o.max_steps > 0) setup.options.integrator.max_steps_per_call = o.max_steps;
   setup.options.progress = o.progress;
 
   ScenarioRun run;

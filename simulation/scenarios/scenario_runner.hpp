@@ -17,6 +17,7 @@ struct ScenarioRunOptions {
   SimulationEngine engine = SimulationEngine::kCvode;
   std::optional<ControlMode> control;     ///< default: the scenario's (sampled at 1 kHz)
   double relative_tolerance = 0.0;  ///< 0: the scenario's
+  long max_steps = 0;               ///< CVODE steps allowed per control tick (0: the default)
   std::map<std::string, double> overrides;  ///< scenario parameters
   std::function<void(double)> progress;
 };

@@ -1,0 +1,115 @@
+#include "reports/simulation_report.hpp"
+
+#include <fstream>
+#include <iomanip>
+
+#include "plots/plot_writer.hpp"
+#include "plots/simulation_plots.hpp"
+#include "reports/json_numbers.hpp"
+
+namespace vmc {
+
+nlohmann::json simulationJson(const ScenarioRun& run, const SimulationReportContext& ctx) {
+  nlohmann::json criteria = nlohmann::json::array();
+  for (const auto& c : run.evaluation.criteria)
+    criteria.push_back({{"name", c.name}, {"value", jsonNumber(c.value)}, {"limit", c.limit}, {"pass", c.pass}});
+  nlohmann::json metrics = nlohmann::json::object();
+  for (const auto& [name, value] : run.evaluation.metrics) metrics[name] = jsonNumber(value);
+  if (metrics.contains("steps") && metrics["steps"].is_number()) metrics["steps"] = static_cast<long>(metrics["steps"].get<double>());
+  const IntegratorStats& s = run.sim.stats;
+  long touchdowns = 0;
+  for (const auto& e : run.sim.events) touchdowns += e.touchdown;
+  return {{"scenario", run.scenario},
+          {"pass", run.pass},
+          {"criteria", criteria},
+          {"metrics", metrics},
+          {"sim_s", run.sim.t_reached_s},
+          {"wall_s", run.sim.wall_s},
+          {"rhs_evals", s.rhs_evals},
+          {"complete", run.sim.complete},
+          {"failure", run.sim.failure},
+          {"stop_reason", run.sim.stop_reason},
+          {"engine", ctx.engine},
+          {"actuator", ctx.actuator},
+          {"control", ctx.control},
+          {"integrator",
+           {{"steps", s.steps},
+            {"jacobian_evals", s.jacobian_evals},
+            {"jacobian_reuses", s.jacobian_reuses},
+            {"error_test_failures", s.error_test_failures},
+            {"nonlinear_failures", s.nonlinear_failures},
+            {"restarts", s.restarts}}},
+          {"contact_events", {{"touchdowns", touchdowns}, {"liftoffs", static_cast<long>(run.sim.events.size()) - touchdowns}}}};
+}
+
+void printSimulationSummary(std::ostream& out, const ScenarioRun& run, const SimulationReportContext& ctx) {
+  out << "vmc sim " << run.scenario << " (" << ctx.engine << ", " << ctx.actuator << " actuators, " << ctx.control
+      << " control): " << (run.pass ? "PASS" : "FAIL") << "\n";
+  if (!run.sim.complete) out << "  INCOMPLETE: " << run.sim.failure << "\n";
+  if (!run.sim.stop_reason.empty()) out << "  stopped: " << run.sim.stop_reason << "\n";
+  size_t width = 10;
+  for (const auto& c : run.evaluation.criteria) width = std::max(width, c.name.size());
+  for (const auto& c : run.evaluation.criteria)
+    out << "  " << (c.pass ? "PASS " : "FAIL ") << std::left << std::setw(static_cast<int>(width)) << c.name << std::right
+        << "  " << std::setw(12) << std::setprecision(5) << c.value << "  (" << c.limit << ")\n";
+  out << "  metrics:";
+  for (const auto& [name, value] : run.evaluation.metrics) out << " " << name << "=" << std::setprecision(5) << value;
+  out << "\n  cost: " << run.sim.t_reached_s << " s simulated in " << std::setprecision(3) << run.sim.wall_s << " s wall, "
+      << run.sim.stats.steps << " integrator steps, " << run.sim.stats.rhs_evals << " dynamics evaluations\n";
+}
+
+nlohmann::json engineComparisonJson(const ScenarioRun& a, const ScenarioRun& b) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [name, value] : a.evaluation.metrics) j[name]["cvode"] = jsonNumber(value);
+  for (const auto& [name, value] : b.evaluation.metrics) j[name]["mujoco"] = jsonNumber(value);
+  j["pass"] = {{"cvode", a.pass}, {"mujoco", b.pass}};
+  j["wall_s"] = {{"cvode", a.sim.wall_s}, {"mujoco", b.sim.wall_s}};
+  j["sim_s"] = {{"cvode", a.sim.t_reached_s}, {"mujoco", b.sim.t_reached_s}};
+  return j;
+}
+
+void printEngineComparison(std::ostream& out, const ScenarioRun& a, const ScenarioRun& b) {
+  out << "second opinion: " << a.scenario << "\n  " << std::left << std::setw(26) << "metric" << std::right << std::setw(14)
+      << "cvode" << std::setw(14) << "mujoco" << "\n";
+  for (const auto& [name, value] : a.evaluation.metrics) {
+    double other = std::nan("");
+    for (const auto& [n2, v2] : b.evaluation.metrics)
+      if (n2 == name) other = v2;
+    out << "  " << std::left << std::setw(26) << name << std::right << std::setw(14) << std::setprecision(5) << value
+        << std::setw(14) << other << "\n";
+  }
+  out << "  " << std::left << std::setw(26) << "pass" << std::right << std::setw(14) << (a.pass ? "yes" : "no") << std::setw(14)
+      << (b.pass ? "yes" : "no") << "\n  " << std::left << std::setw(26) << "wall per simulated s" << std::right << std::setw(14)
+      << a.sim.wall_s / std::max(1e-9, a.sim.t_reached_s) << std::setw(14) << b.sim.wall_s / std::max(1e-9, b.sim.t_reached_s) << "\n";
+}
+
+namespace {
+TraceTable firstSeconds(const TraceTable& t, double seconds) {
+  TraceTable out;
+  out.columns = t.columns;
+  for (const auto& r : t.rows)
+    if (r[0] <= seconds) out.rows.push_back(r);
+  return out;
+}
+}  // namespace
+
+void writeSimulationOutput(const OutputDirectory& out, const ScenarioRun& run, const nlohmann::json& summary) {
+  const TraceTable& trace = run.sim.trace;
+  std::vector<TraceFigureSpec> figures = run.figures;
+  const TraceFigureSpec energy = energyFigureSpec(trace);
+  if (!energy.panels.empty()) figures.push_back(energy);
+  if (trace.rows.size() >= 2) {
+    // Stick figures first, from the first 8 s; the full trace.csv is written after them.
+    const double stick_window_s = 8.0;
+    if (!run.sticks.empty()) writeSimulationPlots(out, firstSeconds(trace, stick_window_s), {}, run.sticks);
+    writeSimulationPlots(out, trace, figures, {});
+  } else {
+    writeCsv(out, "trace.csv", trace.columns, trace.rows);  // too short to plot, still the evidence
+  }
+  std::ofstream(out.file("summary.json")) << summary.dump(2) << "\n";
+  if (!run.sim.complete)
+    std::ofstream(out.file("INCOMPLETE")) << "the run ended early: " << run.sim.failure << "\ntrace.csv holds the samples up to t = "
+                                          << run.sim.t_reached_s << " s (" << trace.rows.size() << " rows)\n";
+}
+
+}  // namespace vmc

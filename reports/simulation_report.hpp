@@ -1,0 +1,34 @@
+#pragma once
+// What `vmc sim` reports about a scenario run: the JSON contract, the terminal table, and the
+// output folder (trace, figures, summary).
+
+#include <ostream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "reports/output_directory.hpp"
+#include "simulation/scenarios/scenario_runner.hpp"
+
+namespace vmc {
+
+struct SimulationReportContext {
+  std::string engine, actuator, control;
+};
+
+/// {"scenario","pass","criteria":[{name,value,limit,pass}],"metrics":{...},"sim_s","wall_s","rhs_evals"}
+/// plus: complete, failure, stop_reason, engine, actuator, control, integrator statistics, events.
+nlohmann::json simulationJson(const ScenarioRun& run, const SimulationReportContext& context);
+
+/// Criteria as a table with PASS/FAIL, then the metrics and the cost.
+void printSimulationSummary(std::ostream& out, const ScenarioRun& run, const SimulationReportContext& context);
+
+/// Key metrics of two engines side by side (the `--engine both` second opinion).
+nlohmann::json engineComparisonJson(const ScenarioRun& cvode, const ScenarioRun& mujoco);
+void printEngineComparison(std::ostream& out, const ScenarioRun& cvode, const ScenarioRun& mujoco);
+
+/// trace.csv, the scenario's figures, the energy audit figure, the stick figure (over at most the
+/// first 8 s, so a long walk stays readable), summary.json, and INCOMPLETE when the run failed.
+void writeSimulationOutput(const OutputDirectory& out, const ScenarioRun& run, const nlohmann::json& summary);
+
+}  // namespace vmc
