@@ -10,9 +10,14 @@
 namespace vmc {
 
 /// setup.model may have been loaded with contacts off: the model is reloaded from its path with
-/// MuJoCo's contacts on. options.control_period_s becomes MuJoCo's timestep; the ground profile
-/// and contact parameters of setup are not used (MuJoCo's floor geom and solref apply) except
-/// the contact switch threshold. dV/dt is reported as NaN (no continuous state to differentiate).
+/// MuJoCo's contacts on (in-memory edits of setup.model are not carried over), integrator Euler.
+/// options.control_period_s becomes MuJoCo's timestep; the ground profile and contact parameters
+/// of setup are not used (MuJoCo's floor geom and solref apply, the floor taken at z = 0 for the
+/// gaps) except the contact switch threshold. Every contact site needs a colliding geom on its
+/// body; each such geom reports to the nearest contact site of its body. Control is always
+/// sampled once per step (options.control, naive_sampling and integrator are ignored). dV/dt is
+/// reported as NaN (no continuous state to differentiate). stats: steps = rhs_evals = MuJoCo steps.
+/// A NaN, inf or |x| > 1e10 in qpos, qvel or qacc ends the run incomplete, the trace so far kept.
 SimulationResult simulateMujoco(const RobotSetup& setup, Controller& controller, const Eigen::VectorXd& qpos0,
                                 const Eigen::VectorXd& qvel0, const SimulationOptions& options);
 

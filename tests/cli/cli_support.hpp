@@ -1,0 +1,43 @@
+#pragma once
+// Runs the vmc binary as a user would and captures its exit code, stdout and stderr.
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace cli_test {
+
+namespace fs = std::filesystem;
+
+struct CommandResult {
+  int exit_code;
+  std::string out, err;
+};
+
+inline CommandResult vmc(const std::string& args) {
+  const fs::path err_file = fs::temp_directory_path() / ("vmc_cli_err_" + std::to_string(::getpid()));
+  const std::string cmd = std::string(VMC_BINARY) + " " + args + " 2>" + err_file.string();
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) out.append(buf.data(), n);
+  const int status = pclose(pipe);
+  std::ifstream e(err_file);
+  std::string err((std::istreambuf_iterator<char>(e)), std::istreambuf_iterator<char>());
+  fs::remove(err_file);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out, err};
+}
+
+inline fs::path scratch(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("vmc_cli_" + std::to_string(::getpid()) + "_" + name);
+  fs::remove_all(p);
+  return p;
+}
+
+}  // namespace cli_test

@@ -1,0 +1,104 @@
+// End-to-end tests of `vmc sim`: the JSON contract, the output folder, the integrator-failure
+// path (trace kept, marked INCOMPLETE, exit 3), and one-line errors for bad input.
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "cli_support.hpp"
+
+namespace {
+
+using namespace cli_test;
+
+TEST(SimCommand, StupidWalkingJsonFollowsTheContract) {
+  const CommandResult r = vmc("sim stupid-walking --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["scenario"], "stupid-walking");
+  EXPECT_TRUE(j["pass"].get<bool>());
+  ASSERT_TRUE(j["criteria"].is_array());
+  ASSERT_FALSE(j["criteria"].empty());
+  for (const auto& c : j["criteria"]) {
+    EXPECT_TRUE(c["name"].is_string());
+    EXPECT_TRUE(c["value"].is_number());
+    EXPECT_TRUE(c["limit"].is_string());
+    EXPECT_TRUE(c["pass"].is_boolean());
+  }
+  EXPECT_TRUE(j["metrics"]["steps"].is_number_integer());
+  EXPECT_GE(j["metrics"]["steps"].get<int>(), 8);
+  EXPECT_NEAR(j["metrics"]["mean_speed"].get<double>(), 0.6, 0.1);
+  EXPECT_LE(j["metrics"]["height_dev_max"].get<double>(), 0.04);
+  EXPECT_LE(j["metrics"]["pitch_max"].get<double>(), 0.15);
+  EXPECT_DOUBLE_EQ(j["sim_s"].get<double>(), 8.0);
+  EXPECT_GT(j["wall_s"].get<double>(), 0.0);
+  EXPECT_GT(j["rhs_evals"].get<long>(), 1000);
+  EXPECT_TRUE(j["complete"].get<bool>());
+}
+
+TEST(SimCommand, MujocoEngineGivesASecondOpinionOnTheSameController) {
+  const CommandResult r = vmc("sim stupid-walking --engine mujoco --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["engine"], "mujoco");
+  EXPECT_GE(j["metrics"]["steps"].get<int>(), 8);
+}
+
+TEST(SimCommand, OutFolderHoldsTraceFiguresAndSummary) {
+  const fs::path out = scratch("knee");
+  const CommandResult r = vmc("sim knee-bends --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  for (const char* f : {"trace.csv", "knee_bends.png", "knee_bends.svg", "knee_bends.gp", "energy.png", "stick_figure.png",
+                        "stick_figure.svg", "summary.json"})
+    EXPECT_TRUE(fs::exists(out / f) && fs::file_size(out / f) > 0) << f;
+  EXPECT_FALSE(fs::exists(out / "INCOMPLETE"));
+  std::ifstream trace(out / "trace.csv");
+  std::string header;
+  std::getline(trace, header);
+  for (const char* c : {"t_s", "state", "q_left_knee", "qd_left_knee", "tau_d_left_knee", "tau_left_knee", "F_z_n",
+                        "left_foot_fz_n", "V_j", "dVdt_w", "dissipation_w"})
+    EXPECT_NE(header.find(c), std::string::npos) << c;
+  fs::remove_all(out);
+}
+
+TEST(SimCommand, IntegratorFailureKeepsTheTraceMarkedIncomplete) {
+  const fs::path out = scratch("fail");
+  const CommandResult r = vmc("sim stupid-walking --max-steps 3 --out " + out.string());
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.err.find("integrator failed at t = "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("too much work"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(out / "INCOMPLETE"));
+  EXPECT_TRUE(fs::exists(out / "trace.csv"));
+  const nlohmann::json j = nlohmann::json::parse(std::ifstream(out / "summary.json"));
+  EXPECT_FALSE(j["complete"].get<bool>());
+  EXPECT_FALSE(j["pass"].get<bool>());
+  fs::remove_all(out);
+}
+
+TEST(SimCommand, BadInputIsOneLineNamingTheFieldAndLeavesNoFolder) {
+  const fs::path out = scratch("bad");
+  struct Case {
+    std::string args, names;
+  };
+  for (const Case& c : std::vector<Case>{{"sim no-such-scenario", "no-such-scenario"},
+                                         {"sim stupid-walking --set nosuch=1", "nosuch"},
+                                         {"sim stupid-walking --set stride=-1", "stride"},
+                                         {"sim stupid-walking --set stride=abc", "stride"},
+                                         {"sim knee-bends --set mean_height=0.7", "mean_height"},
+                                         {"sim stupid-walking --actuator magic", "--actuator"},
+                                         {"sim", "scenario"}}) {
+    const CommandResult r = vmc(c.args + " --out " + out.string());
+    EXPECT_EQ(r.exit_code, 2) << c.args << ": " << r.err;
+    EXPECT_NE(r.err.find(c.names), std::string::npos) << c.args << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c.args << ": " << r.err;
+    EXPECT_FALSE(fs::exists(out)) << c.args;
+  }
+}
+
+TEST(SimCommand, ListShowsEveryScenarioWithItsParameters) {
+  const CommandResult r = vmc("sim --list");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* s : {"foot-vmc", "foot-ik", "knee-bends", "stupid-walking", "walking", "stride = ", "m/s"})
+    EXPECT_NE(r.out.find(s), std::string::npos) << s;
+}
+
+}  // namespace
