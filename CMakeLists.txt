@@ -63,11 +63,12 @@ add_library(vmc_sweeps
   sweeps/sweep_runner.cpp
   sweeps/process_group.cpp
   sweeps/tuning.cpp
+  sweeps/evaluation_job.cpp
 )
 target_include_directories(vmc_sweeps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 find_package(NLopt REQUIRED)
-target_link_libraries(vmc_sweeps PUBLIC vmc_analysis tomlplusplus::tomlplusplus CLI11::CLI11 Threads::Threads NLopt::nlopt)
+target_link_libraries(vmc_sweeps PUBLIC vmc_analysis vmc_simulation tomlplusplus::tomlplusplus CLI11::CLI11 Threads::Threads NLopt::nlopt)
 if(MPI_CXX_FOUND)
   target_link_libraries(vmc_sweeps PUBLIC MPI::MPI_CXX)
   target_compile_definitions(vmc_sweeps PRIVATE VMC_WITH_MPI)

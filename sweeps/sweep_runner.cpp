@@ -61,7 +61,7 @@ std::string row(const SweepSpec& spec, long index, const std::vector<double>& po
   std::string error;
   std::vector<double> outputs;
   try {
-    outputs = evaluateAnalyzeOutputs(spec.configAt(point), spec.outputs);
+    outputs = spec.evaluate(point);
   } catch (const std::exception& e) {
     error = e.what();
   }

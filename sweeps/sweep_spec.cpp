@@ -18,12 +18,12 @@ namespace vmc {
 
 namespace {
 
-SweepParameter readParameter(const toml::table& t, size_t index, const ProblemConfig& base) {
+SweepParameter readParameter(const toml::table& t, size_t index, const EvaluationJob& job) {
   const std::string where = "parameter[" + std::to_string(index + 1) + "]";
   SweepParameter p;
   const std::optional<std::string> name = t["name"].value<std::string>();
-  if (!name || !base.values.count(*name))
-    throw ParameterError(where + ".name", "must name a vmc analyze parameter (e.g. wv, wn, ks), got '" +
+  if (!name || !job.hasParameter(*name))
+    throw ParameterError(where + ".name", "must name a parameter of " + job.description() + " (e.g. wv, wn, ks for vmc analyze), got '" +
                                               name.value_or("") + "'");
   p.name = *name;
   const std::string grid = t["grid"].value<std::string>().value_or("linear");
@@ -71,6 +71,7 @@ std::vector<double> gridValues(const SweepParameter& p) {
 SweepSpec SweepSpec::load(const std::string& path) {
   const toml::table root = parseTomlFile(path, "sweep spec");
   SweepSpec spec;
+  spec.job = loadEvaluationJob(root, path);
   for (const auto& [raw_key, node] : root) {
     const std::string key(raw_key.str());
     if (key == "outputs") {
@@ -78,9 +79,8 @@ SweepSpec SweepSpec::load(const std::string& path) {
       if (!list) throw ParameterError("outputs", "must be an array of output names");
       for (const auto& item : *list) {
         const std::optional<std::string> name = item.value<std::string>();
-        const std::vector<std::string> known = analyzeOutputNames();
-        if (!name || std::find(known.begin(), known.end(), *name) == known.end())
-          throw ParameterError("outputs", "unknown output '" + name.value_or("?") + "'");
+        if (!name || !spec.job->hasOutput(*name))
+          throw ParameterError("outputs", "unknown output '" + name.value_or("?") + "' of " + spec.job->description());
         spec.outputs.push_back(*name);
       }
     } else if (key == "samples") {
@@ -88,13 +88,7 @@ SweepSpec SweepSpec::load(const std::string& path) {
       if (spec.samples < 1) throw ParameterError("samples", "must be an integer >= 1");
     } else if (key == "seed") {
       spec.seed = static_cast<unsigned>(node.value<int64_t>().value_or(1));
-    } else if (key == "base") {
-      const toml::table* t = node.as_table();
-      if (!t) throw ParameterError("base", "must be a table of vmc analyze keys");
-      std::ostringstream text;
-      text << *t;
-      spec.base.mergeText(text.str(), "[base] of " + path);
-    } else if (key != "parameter") {
+    } else if (key != "parameter" && !isEvaluationJobKey(key)) {
       throw ParameterError(key, "unknown key in sweep spec " + path);
     }
   }
@@ -103,9 +97,9 @@ SweepSpec SweepSpec::load(const std::string& path) {
   for (size_t i = 0; i < params->size(); ++i) {
     const toml::table* t = (*params)[i].as_table();
     if (!t) throw ParameterError("parameter", "every [[parameter]] must be a table");
-    spec.parameters.push_back(readParameter(*t, i, spec.base));
+    spec.parameters.push_back(readParameter(*t, i, *spec.job));
   }
-  if (spec.outputs.empty()) spec.outputs = analyzeOutputNames();
+  if (spec.outputs.empty()) spec.outputs = spec.job->outputNames();
   const auto lhs = std::count_if(spec.parameters.begin(), spec.parameters.end(),
                                  [](const SweepParameter& p) { return p.kind == GridKind::LatinHypercube; });
   if (lhs != 0 && lhs != static_cast<long>(spec.parameters.size()))
@@ -146,10 +140,14 @@ std::vector<std::vector<double>> SweepSpec::points() const {
   return pts;
 }
 
-ProblemConfig SweepSpec::configAt(const std::vector<double>& point) const {
-  ProblemConfig c = base;
-  for (size_t d = 0; d < parameters.size(); ++d) c.values[parameters[d].name] = point[d];
-  return c;
+std::vector<std::string> SweepSpec::parameterNames() const {
+  std::vector<std::string> names;
+  for (const SweepParameter& p : parameters) names.push_back(p.name);
+  return names;
+}
+
+std::vector<double> SweepSpec::evaluate(const std::vector<double>& point) const {
+  return job->evaluate(parameterNames(), point, outputs);
 }
 
 }  // namespace vmc

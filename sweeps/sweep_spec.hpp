@@ -1,13 +1,13 @@
 #pragma once
 // A parameter sweep described in a TOML file (see configs/sweep-*.toml):
 //
-//   outputs = ["small_gain_margin", "passivity_pass"]   # what to keep, see analyzeOutputNames()
+//   outputs = ["small_gain_margin", "passivity_pass"]   # what to keep (default: every output of the job)
 //   samples = 200        # only with Latin-hypercube parameters
 //   seed = 1
 //   [base]               # any `vmc analyze` key: the problem every point starts from
-//   zv = 0.7071
+//   zv = 0.7071          # (job = "sim": scenario parameters; see evaluation_job.hpp)
 //   [[parameter]]
-//   name = "wv"          # any `vmc analyze` scalar
+//   name = "wv"          # any `vmc analyze` scalar (or scenario parameter)
 //   grid = "log"         # linear | log | list | lhs
 //   from = 1.0
 //   to = 60.0
@@ -19,7 +19,9 @@
 #include <string>
 #include <vector>
 
-#include "models/linear/problem_config.hpp"
+#include <memory>
+
+#include "sweeps/evaluation_job.hpp"
 
 namespace vmc {
 
@@ -38,14 +40,15 @@ struct SweepSpec {
   std::vector<std::string> outputs;
   int samples = 0;
   unsigned seed = 1;
-  ProblemConfig base = ProblemConfig::defaults();
+  std::shared_ptr<const EvaluationJob> job;  ///< what each point evaluates (with its base)
 
   /// Throws ParameterError naming the key and value at fault.
   static SweepSpec load(const std::string& path);
   /// Every point's parameter values, in point-index order.
   std::vector<std::vector<double>> points() const;
-  /// The problem at one point: base with the point's values.
-  ProblemConfig configAt(const std::vector<double>& point) const;
+  std::vector<std::string> parameterNames() const;
+  /// The requested outputs at one point; throws for an invalid point or a failed run.
+  std::vector<double> evaluate(const std::vector<double>& point) const;
 };
 
 }  // namespace vmc

@@ -20,11 +20,6 @@ namespace vmc {
 
 namespace {
 
-bool knownOutput(const std::string& name) {
-  const auto& names = analyzeOutputNames();
-  return std::find(names.begin(), names.end(), name) != names.end();
-}
-
 nlopt::algorithm algorithmOf(const std::string& name) {
   if (name == "cobyla") return nlopt::LN_COBYLA;
   if (name == "isres") return nlopt::GN_ISRES;
@@ -37,6 +32,7 @@ nlopt::algorithm algorithmOf(const std::string& name) {
 TuneSpec TuneSpec::load(const std::string& path) {
   const toml::table root = parseTomlFile(path, "tune spec");
   TuneSpec s;
+  s.job = loadEvaluationJob(root, path);
   for (const auto& [raw, node] : root) {
     const std::string key(raw.str());
     if (key == "algorithm") s.algorithm = node.value<std::string>().value_or("?");
@@ -46,11 +42,7 @@ TuneSpec TuneSpec::load(const std::string& path) {
     else if (key == "seed") s.seed = static_cast<unsigned>(node.value<int64_t>().value_or(1));
     else if (key == "max_evaluations") s.max_evaluations = static_cast<int>(node.value<int64_t>().value_or(0));
     else if (key == "xtol_rel") s.xtol_rel = node.value<double>().value_or(-1.0);
-    else if (key == "base") {
-      std::ostringstream text;
-      text << *node.as_table();
-      s.base.mergeText(text.str(), "[base] of " + path);
-    } else if (key != "variable" && key != "constraint")
+    else if (key != "variable" && key != "constraint" && !isEvaluationJobKey(key))
       throw ParameterError(key, "unknown key in tune spec " + path);
   }
   algorithmOf(s.algorithm);
@@ -64,7 +56,8 @@ TuneSpec TuneSpec::load(const std::string& path) {
       if (!t) throw ParameterError(where, "must be a table");
       TuneVariable v{t->get("name") ? (*t)["name"].value<std::string>().value_or("") : "", tomlNumber(*t, "from", where),
                      tomlNumber(*t, "to", where), 0.0};
-      if (!s.base.values.count(v.name)) throw ParameterError(where + ".name", "unknown parameter '" + v.name + "'");
+      if (!s.job->hasParameter(v.name))
+        throw ParameterError(where + ".name", "unknown parameter '" + v.name + "' of " + s.job->description());
       if (!(v.to > v.from)) throw ParameterError(where + ".to", v.to, "must be > from");
       v.start = t->get("start") ? tomlNumber(*t, "start", where) : 0.5 * (v.from + v.to);
       if (v.start < v.from || v.start > v.to) throw ParameterError(where + ".start", v.start, "must lie in [from, to]");
@@ -78,7 +71,8 @@ TuneSpec TuneSpec::load(const std::string& path) {
       if (!t) throw ParameterError(where, "must be a table");
       TuneConstraint c;
       c.output = (*t)["output"].value<std::string>().value_or("");
-      if (!knownOutput(c.output)) throw ParameterError(where + ".output", "unknown output '" + c.output + "'");
+      if (!s.job->hasOutput(c.output))
+        throw ParameterError(where + ".output", "unknown output '" + c.output + "' of " + s.job->description());
       if (t->get("min") && t->get("max")) throw ParameterError(where, "give min or max, not both");
       c.is_minimum = t->get("min") != nullptr;
       if (!c.is_minimum && !t->get("max")) throw ParameterError(where, "needs min or max");
@@ -90,7 +84,8 @@ TuneSpec TuneSpec::load(const std::string& path) {
   if (maximizes && std::none_of(s.variables.begin(), s.variables.end(),
                                 [&](const TuneVariable& v) { return v.name == s.maximize_variable; }))
     throw ParameterError("maximize", "'" + s.maximize_variable + "' is not one of the variables");
-  if (minimizes && !knownOutput(s.minimize_output)) throw ParameterError("minimize", "unknown output '" + s.minimize_output + "'");
+  if (minimizes && !s.job->hasOutput(s.minimize_output))
+    throw ParameterError("minimize", "unknown output '" + s.minimize_output + "' of " + s.job->description());
   return s;
 }
 
@@ -106,11 +101,11 @@ class Evaluator {
   TunePoint evaluate(const std::vector<double>& x) const {
     TunePoint p;
     p.params = x;
-    ProblemConfig c = spec_.base;
-    for (size_t i = 0; i < x.size(); ++i) c.values[spec_.variables[i].name] = x[i];
+    std::vector<std::string> names;
+    for (const TuneVariable& v : spec_.variables) names.push_back(v.name);
     std::vector<double> out;
     try {
-      out = evaluateAnalyzeOutputs(c, outputs_);
+      out = spec_.job->evaluate(names, x, outputs_);
     } catch (const std::exception&) {  // an invalid point counts as infeasible, far from the bounds
       out.assign(outputs_.size(), NAN);
     }

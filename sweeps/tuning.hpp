@@ -10,6 +10,8 @@
 //   max_evaluations = 300       # per start
 //   xtol_rel = 1e-9
 //   [base]                      # the problem, any vmc analyze keys
+//   (job = "sim" with a [sim] table tunes scenario parameters against scenario metrics:
+//    see sweeps/evaluation_job.hpp and configs/tune-walking-*.toml)
 //   [[variable]]
 //   name = "wv"
 //   from = 1.0
@@ -27,7 +29,9 @@
 #include <string>
 #include <vector>
 
-#include "models/linear/problem_config.hpp"
+#include <memory>
+
+#include "sweeps/evaluation_job.hpp"
 
 namespace vmc {
 
@@ -52,7 +56,7 @@ struct TuneSpec {
   double xtol_rel = 1e-9;
   std::vector<TuneVariable> variables;
   std::vector<TuneConstraint> constraints;
-  ProblemConfig base = ProblemConfig::defaults();
+  std::shared_ptr<const EvaluationJob> job;  ///< vmc analyze (default) or a vmc sim scenario, with its [base]
 
   static TuneSpec load(const std::string& path);
 };

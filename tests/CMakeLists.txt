@@ -29,7 +29,7 @@ gtest_discover_tests(vmc_cli_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(vmc_sim_cli_tests cli/sim_cli_test.cpp)
 target_link_libraries(vmc_sim_cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
-target_compile_definitions(vmc_sim_cli_tests PRIVATE VMC_BINARY="$<TARGET_FILE:vmc>")
+target_compile_definitions(vmc_sim_cli_tests PRIVATE VMC_BINARY="$<TARGET_FILE:vmc>" VMC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(vmc_sim_cli_tests vmc)
 gtest_discover_tests(vmc_sim_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 

@@ -3,6 +3,7 @@
 #include <array>
 #include <cstdlib>
 #include <filesystem>
+#include <mutex>
 #include <stdexcept>
 
 namespace vmc {
@@ -34,6 +35,9 @@ std::vector<std::string> names(const mjModel* m, int type, int count, int first)
 std::shared_ptr<const RobotModel> RobotModel::load(const std::string& name_or_path, bool mujoco_contacts) {
   const std::string path = resolveModelPath(name_or_path);
   std::array<char, 1000> error{};
+  // MuJoCo's XML compiler keeps global state: sweeps load models from several threads at once.
+  static std::mutex compiler;
+  const std::lock_guard<std::mutex> lock(compiler);
   mjModel* m = mj_loadXML(path.c_str(), nullptr, error.data(), static_cast<int>(error.size()));
   if (!m) throw std::runtime_error("model " + path + ": " + error.data());
   // Our own ground contact replaces MuJoCo's solver; with contacts off and no other constraints,

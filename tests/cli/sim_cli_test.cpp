@@ -1,6 +1,9 @@
 // End-to-end tests of `vmc sim`: the JSON contract, the output folder, the integrator-failure
 // path (trace kept, marked INCOMPLETE, exit 3), and one-line errors for bad input.
 
+#include <algorithm>
+#include <vector>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -99,6 +102,90 @@ TEST(SimCommand, ListShowsEveryScenarioWithItsParameters) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* s : {"foot-vmc", "foot-ik", "knee-bends", "stupid-walking", "walking", "stride = ", "m/s"})
     EXPECT_NE(r.out.find(s), std::string::npos) << s;
+}
+
+}  // namespace
+
+namespace {
+
+using namespace cli_test;
+
+std::vector<std::vector<std::string>> readCsv(const fs::path& path) {
+  std::ifstream in(path);
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> fields(1);
+    bool quoted = false;
+    for (char c : line) {
+      if (c == '"') quoted = !quoted;
+      else if (c == ',' && !quoted) fields.emplace_back();
+      else fields.back() += c;
+    }
+    rows.push_back(fields);
+  }
+  return rows;
+}
+
+TEST(SimSweep, MapsWhereStupidWalkingWalks) {
+  // Section 9.3's manual search over stride and single-support fraction, by machine.
+  const fs::path csv = scratch("walk-sweep.csv"), maps = scratch("walk-maps");
+  const CommandResult r =
+      vmc("sweep " + std::string(VMC_SOURCE_DIR) + "/configs/sweep-stupid-walking.toml -j 2 --out " + csv.string() + " --plots " + maps.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = readCsv(csv);
+  ASSERT_EQ(rows.size(), 26u);
+  const auto& head = rows.front();
+  const auto col = [&](const std::string& n) { return std::find(head.begin(), head.end(), n) - head.begin(); };
+  int passes = 0;
+  for (size_t i = 1; i < rows.size(); ++i) {
+    EXPECT_TRUE(rows[i][col("error")].empty()) << rows[i][col("error")];
+    passes += rows[i][col("pass")] == "1";
+    if (std::stod(rows[i][col("stride")]) == 0.36 && std::abs(std::stod(rows[i][col("single_support_fraction")]) - 0.5) < 1e-9)
+      EXPECT_EQ(rows[i][col("pass")], "1") << "the scenario's own defaults walk";
+  }
+  EXPECT_GE(passes, 1);
+  EXPECT_LE(passes, 24);  // and it is not everywhere: the thesis's "extremely dependent" on parameters
+  EXPECT_TRUE(fs::exists(maps / "map_pass.png"));
+  EXPECT_TRUE(fs::exists(maps / "map_steps.png"));
+  fs::remove(csv);
+  fs::remove_all(maps);
+}
+
+TEST(SimSweep, AnInvalidPointIsARowWithItsErrorAndTheSweepGoesOn) {
+  const fs::path spec = scratch("bad-walk.toml"), csv = scratch("bad-walk.csv");
+  std::ofstream(spec) << "job = \"sim\"\noutputs = [\"steps\", \"fell\"]\n[sim]\nscenario = \"stupid-walking\"\n"
+                         "control = \"continuous\"\nt_end = 0.5\n[[parameter]]\nname = \"stride\"\ngrid = \"list\"\n"
+                         "values = [0.36, -0.1]\n";
+  const CommandResult r = vmc("sweep " + spec.string() + " -j 1 --out " + csv.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = readCsv(csv);
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_TRUE(rows[1].back().empty());
+  EXPECT_NE(rows[2].back().find("stride"), std::string::npos) << rows[2].back();
+  fs::remove(spec);
+  fs::remove(csv);
+}
+
+TEST(SimSweep, SpecErrorsNameTheKey) {
+  const fs::path spec = scratch("typo.toml");
+  std::ofstream(spec) << "job = \"sim\"\n[sim]\nscenario = \"stupid-walking\"\n[[parameter]]\nname = \"strid\"\n"
+                         "grid = \"list\"\nvalues = [0.3]\n";
+  const CommandResult r = vmc("sweep " + spec.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("strid"), std::string::npos) << r.err;
+  fs::remove(spec);
+}
+
+TEST(SimTune, HeightTrackingImprovesWhileStillWalking) {
+  const CommandResult r = vmc("tune " + std::string(VMC_SOURCE_DIR) + "/configs/tune-stupid-walking-height.toml -j 2 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_LE(j["evaluations"].get<int>(), 20);
+  EXPECT_TRUE(j["best"]["feasible"].get<bool>());
+  EXPECT_LT(j["best"]["objective"].get<double>(), j["start"]["objective"].get<double>());
+  EXPECT_GE(j["best"]["constraints"]["steps"].get<double>(), 8.0);
+  EXPECT_LE(j["best"]["constraints"]["saturated_fraction"].get<double>(), 0.2);
+  EXPECT_FALSE(j["history"].empty());
 }
 
 }  // namespace

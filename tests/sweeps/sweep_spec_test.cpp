@@ -27,7 +27,7 @@ TEST(SweepSpec, CartesianProductFirstParameterOutermost) {
   EXPECT_EQ(pts[0], (std::vector<double>{5.0, 1.0}));
   EXPECT_NEAR(pts[1][1], 10.0, 1e-12);
   EXPECT_EQ(pts[3][0], 10.0);
-  EXPECT_EQ(s.configAt(pts[4])["ks"], pts[4][1]);
+  EXPECT_EQ(s.parameterNames()[1], "ks");
 }
 
 TEST(SweepSpec, LatinHypercubeHasOneSampleInEveryStratum) {

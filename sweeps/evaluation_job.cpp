@@ -1,0 +1,143 @@
+#include "sweeps/evaluation_job.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include "models/linear/problem_config.hpp"
+#include "models/linear/toml_file.hpp"
+#include "models/parameter_error.hpp"
+#include "simulation/scenarios/scenario_runner.hpp"
+#include "sweeps/analyze_job.hpp"
+
+namespace vmc {
+
+bool EvaluationJob::hasOutput(const std::string& name) const {
+  const std::vector<std::string> names = outputNames();
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+bool isEvaluationJobKey(const std::string& key) { return key == "job" || key == "sim" || key == "base"; }
+
+namespace {
+
+class AnalyzeJob : public EvaluationJob {
+ public:
+  explicit AnalyzeJob(ProblemConfig base) : base_(std::move(base)) {}
+  std::string description() const override { return "vmc analyze"; }
+  bool hasParameter(const std::string& name) const override { return base_.values.count(name) > 0; }
+  std::vector<std::string> outputNames() const override { return analyzeOutputNames(); }
+  std::vector<double> evaluate(const std::vector<std::string>& names, const std::vector<double>& values,
+                               const std::vector<std::string>& outputs) const override {
+    ProblemConfig c = base_;
+    for (size_t i = 0; i < names.size(); ++i) c.values[names[i]] = values[i];
+    return evaluateAnalyzeOutputs(c, outputs);
+  }
+
+ private:
+  ProblemConfig base_;
+};
+
+class SimulationJob : public EvaluationJob {
+ public:
+  SimulationJob(const Scenario& scenario, ScenarioRunOptions options) : scenario_(scenario), options_(std::move(options)) {
+    withOverrides(scenario_.parameters(), options_.overrides);  // names and values checked now
+    // The metric names come from the scenario itself: a very short run reports them.
+    ScenarioRunOptions probe = options_;
+    probe.t_end_s = 0.01;
+    for (const auto& [name, _] : runScenario(scenario_, probe).evaluation.metrics) metrics_.push_back(name);
+  }
+  std::string description() const override { return "vmc sim " + scenario_.name(); }
+  bool hasParameter(const std::string& name) const override { return scenario_.parameters().count(name) > 0; }
+  std::vector<std::string> outputNames() const override {
+    std::vector<std::string> names = metrics_;
+    for (const char* extra : {"pass", "fell", "complete", "sim_s", "wall_s"}) names.push_back(extra);
+    return names;
+  }
+  std::vector<double> evaluate(const std::vector<std::string>& names, const std::vector<double>& values,
+                               const std::vector<std::string>& outputs) const override {
+    ScenarioRunOptions o = options_;
+    for (size_t i = 0; i < names.size(); ++i) o.overrides[names[i]] = values[i];
+    const ScenarioRun run = runScenario(scenario_, o);
+    if (!run.sim.complete) throw std::runtime_error(run.sim.failure);
+    std::map<std::string, double> v(run.evaluation.metrics.begin(), run.evaluation.metrics.end());
+    v["pass"] = run.pass;
+    v["fell"] = !run.sim.stop_reason.empty();
+    v["complete"] = run.sim.complete;
+    v["sim_s"] = run.sim.t_reached_s;
+    v["wall_s"] = run.sim.wall_s;
+    std::vector<double> out;
+    for (const auto& name : outputs) out.push_back(v.count(name) ? v.at(name) : std::nan(""));
+    return out;
+  }
+
+ private:
+  const Scenario& scenario_;
+  ScenarioRunOptions options_;
+  std::vector<std::string> metrics_;
+};
+
+std::string stringKey(const toml::table& t, const std::string& key, const std::string& where, const std::string& fallback) {
+  const toml::node* n = t.get(key);
+  if (!n) return fallback;
+  const std::optional<std::string> s = n->value<std::string>();
+  if (!s) throw ParameterError(where + "." + key, "must be a string");
+  return *s;
+}
+
+ScenarioRunOptions simOptions(const toml::table& sim, const std::string& path) {
+  ScenarioRunOptions o;
+  for (const auto& [raw, node] : sim) {
+    static const std::vector<std::string> known = {"scenario", "engine", "actuator", "control", "t_end"};
+    if (std::find(known.begin(), known.end(), std::string(raw.str())) == known.end())
+      throw ParameterError("sim." + std::string(raw.str()), "unknown key in [sim] of " + path + " (scenario, engine, actuator, control, t_end)");
+  }
+  const std::string engine = stringKey(sim, "engine", "sim", "cvode");
+  if (engine != "cvode" && engine != "mujoco") throw ParameterError("sim.engine", "must be cvode or mujoco, got '" + engine + "'");
+  o.engine = engine == "mujoco" ? SimulationEngine::kMujoco : SimulationEngine::kCvode;
+  o.actuator = stringKey(sim, "actuator", "sim", "");
+  if (!o.actuator.empty()) parseActuatorKind("sim.actuator", o.actuator);
+  const std::string control = stringKey(sim, "control", "sim", "sampled");
+  if (control != "sampled" && control != "continuous")
+    throw ParameterError("sim.control", "must be sampled or continuous, got '" + control + "'");
+  o.control = control == "continuous" ? ControlMode::kContinuous : ControlMode::kSampled;
+  if (sim.get("t_end")) {
+    o.t_end_s = tomlNumber(sim, "t_end", "sim");
+    requireNonNegative("sim.t_end", o.t_end_s, "s");
+  }
+  return o;
+}
+
+}  // namespace
+
+std::shared_ptr<const EvaluationJob> loadEvaluationJob(const toml::table& root, const std::string& path) {
+  const std::string job = stringKey(root, "job", "spec", "analyze");
+  const toml::table* base = root["base"].as_table();
+  if (root.get("base") && !base) throw ParameterError("base", "must be a table");
+  if (job == "analyze") {
+    if (root.get("sim")) throw ParameterError("sim", "a [sim] table needs job = \"sim\"");
+    ProblemConfig config = ProblemConfig::defaults();
+    if (base) {
+      std::ostringstream text;
+      text << *base;
+      config.mergeText(text.str(), "[base] of " + path);
+    }
+    return std::make_shared<AnalyzeJob>(config);
+  }
+  if (job != "sim") throw ParameterError("job", "must be analyze or sim, got '" + job + "'");
+  const toml::table* sim = root["sim"].as_table();
+  if (!sim) throw ParameterError("sim", "job = \"sim\" needs a [sim] table with the scenario");
+  const std::string name = stringKey(*sim, "scenario", "sim", "");
+  const Scenario& scenario = findScenario(name);
+  ScenarioRunOptions options = simOptions(*sim, path);
+  if (base)
+    for (const auto& [raw, node] : *base) {
+      const std::optional<double> v = node.value<double>();
+      if (!v) throw ParameterError("base." + std::string(raw.str()), "must be a number");
+      options.overrides[std::string(raw.str())] = *v;
+    }
+  return std::make_shared<SimulationJob>(scenario, options);
+}
+
+}  // namespace vmc
