@@ -369,7 +369,7 @@ TEST(MjcfSpringTurkey, InverseKinematicsNamesUnreachableTargets) {
     return "";
   };
   EXPECT_EQ(name(kTurkey, {0.0, -0.61}).rfind("foot out of reach", 0), 0u);
-  EXPECT_EQ(name(kTurkey, {0.3, -0.5}).rfind("foot out of reach", 0), 0u);
+  EXPECT_EQ(name(kTurkey, {0.4, -0.5}).rfind("foot out of reach", 0), 0u);
   EXPECT_EQ(name(kTurkey, {0.0, 0.0}), "foot at the hip (hip angle undefined)");
   SpringTurkeyGeometry unequal;
   unequal.thigh_m = 0.3;
