@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# The main job of the README: installs, builds, and reproduces the thesis's chapter 8 example
-# (Figures 6-3 and 8-1 to 8-4) with the built-in defaults. Results go to results/chapter8/.
+# The main job of the README: installs, builds, and reproduces with the built-in defaults the
+# thesis's chapter 8 example (Figures 6-3 and 8-1 to 8-4, into results/chapter8/) and its
+# simulations: the chapter-4 foot, Spring Turkey's knee bends and Stupid Walking (chapter 9), and
+# walking with speed control (into results/sim/). Exits non-zero if a scenario fails its criteria.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/build.sh
@@ -17,6 +19,15 @@ build/vmc saturation single-leg --out results/saturation-single-leg
 echo "== vmc forces dual-leg and trot-support (chapter 3, Zhang 2016) on example configurations"
 build/vmc forces dual-leg --joints=-0.3,0.9,0.2,0.25,0.7,-0.4 --wrench=0,98.1,0
 build/vmc forces trot-support
+status=0
+for scenario in foot-vmc foot-ik knee-bends stupid-walking walking; do
+  echo "== vmc sim $scenario"
+  build/vmc sim "$scenario" --out "results/sim/$scenario" || status=1
+done
+echo "== vmc sim stupid-walking --engine both (MuJoCo's own stepping as a second opinion)"
+build/vmc sim stupid-walking --engine both --out results/sim/stupid-walking-both-engines || status=1
 echo
+echo "main: simulation traces, figures and summaries are in $(pwd)/results/sim"
 echo "main: saturation plot in $(pwd)/results/saturation-single-leg"
 echo "main: results and plots (CSV, PNG, SVG, gnuplot scripts) are in $(pwd)/$out"
+exit $status
