@@ -1,5 +1,7 @@
 #include "simulation/engine/mujoco_stepper.hpp"
 
+#include "simulation/engine/sensor_map.hpp"
+
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -135,7 +137,7 @@ class NativePlant {
   std::vector<ContactPointSpec> contacts_;
   std::vector<int> geom_site_;  ///< per geom: the contact point (index in contacts_) it belongs to, or -1
   std::vector<int> actuator_dof_, actuator_qpos_, actuator_state_;
-  int pitch_qpos_ = -1, pitch_dof_ = -1, attitude_qpos_ = -1, attitude_dof_ = -1;
+  SensorMap sensor_map_;
   Eigen::VectorXd actuator_x_;     ///< all actuators' own states, concatenated
   Eigen::VectorXd held_command_;   ///< limited command of the previous step (zero before the first)
 };
@@ -157,16 +159,9 @@ NativePlant::NativePlant(const RobotSetup& setup, const Eigen::VectorXd& qpos0, 
   }
   contacts_ = model.contactPoints(setup.contact_sites);
   assignGeomsToSites();
-  if (!setup.pitch_joint.empty()) {
-    pitch_qpos_ = model.qposAddress(setup.pitch_joint);
-    pitch_dof_ = model.dofAddress(setup.pitch_joint);
-  }
-  if (!setup.attitude_joint.empty()) {
-    if (m->jnt_type[model.jointId(setup.attitude_joint)] != mjJNT_FREE)
-      throw std::invalid_argument("attitude joint '" + setup.attitude_joint + "' is not a free joint");
-    attitude_qpos_ = model.qposAddress(setup.attitude_joint) + 3;
-    attitude_dof_ = model.dofAddress(setup.attitude_joint) + 3;
-  }
+  std::vector<std::string> joints;
+  for (const auto& a : setup.actuators) joints.push_back(a.joint);
+  sensor_map_ = SensorMap::of(model, joints, setup.pitch_joint, setup.attitude_joint, setup.contact_switch_threshold_n);
   mjData* d = data_.mj();
   Eigen::Map<Eigen::VectorXd>(d->qpos, m->nq) = qpos0;
   Eigen::Map<Eigen::VectorXd>(d->qvel, m->nv) = qvel0;
@@ -291,26 +286,7 @@ double NativePlant::contactPower(const Eigen::VectorXd& qvel) const {
 
 Sensors NativePlant::sensors(double t_s) {
   solve(appliedTorques(held_command_));
-  const mjData* d = data_.mj();
-  Sensors s;
-  s.t_s = t_s;
-  const int n = static_cast<int>(actuator_qpos_.size());
-  s.joint_angles_rad.resize(n);
-  s.joint_rates_rad_s.resize(n);
-  for (int i = 0; i < n; ++i) {
-    s.joint_angles_rad(i) = d->qpos[actuator_qpos_[i]];
-    s.joint_rates_rad_s(i) = d->qvel[actuator_dof_[i]];
-  }
-  if (pitch_qpos_ >= 0) {
-    s.body_pitch_rad = d->qpos[pitch_qpos_];
-    s.body_pitch_rate_rad_s = d->qvel[pitch_dof_];
-  }
-  if (attitude_qpos_ >= 0) {
-    s.body_attitude = Eigen::Map<const Eigen::Vector4d>(d->qpos + attitude_qpos_);
-    s.body_gyro_rad_s = Eigen::Map<const Eigen::Vector3d>(d->qvel + attitude_dof_);
-  }
-  for (const auto& c : contactForces()) s.foot_contact.push_back(c.normal_n > setup_.contact_switch_threshold_n);
-  return s;
+  return sensor_map_.read(data_.mj(), t_s, contactForces());
 }
 
 PlantSnapshot NativePlant::snapshot(const Sensors& sensors, const Command& command) {

@@ -30,16 +30,7 @@ RobotSystem::RobotSystem(RobotSetup setup, Controller& controller)
   integrals_ = next_state;
   contacts_ = m.contactPoints(setup_.contact_sites);
   validate(setup_.contact);
-  if (!setup_.pitch_joint.empty()) {
-    pitch_qpos_ = m.qposAddress(setup_.pitch_joint);
-    pitch_dof_ = m.dofAddress(setup_.pitch_joint);
-  }
-  if (!setup_.attitude_joint.empty()) {
-    if (m.mj()->jnt_type[m.jointId(setup_.attitude_joint)] != mjJNT_FREE)
-      throw std::invalid_argument("attitude joint '" + setup_.attitude_joint + "' is not a free joint");
-    attitude_qpos_ = m.qposAddress(setup_.attitude_joint) + 3;
-    attitude_dof_ = m.dofAddress(setup_.attitude_joint) + 3;
-  }
+  sensor_map_ = SensorMap::of(m, joints, setup_.pitch_joint, setup_.attitude_joint, setup_.contact_switch_threshold_n);
   anchor_ = Eigen::Map<const Eigen::VectorXd>(m.mj()->qpos0, m.nq());
 }
 
@@ -87,34 +78,11 @@ std::vector<ContactForce> RobotSystem::contactForces() {
   return out;
 }
 
-Sensors RobotSystem::readSensors(double t, const std::vector<ContactForce>& contacts) const {
-  const mjData* d = data_.mj();
-  Sensors s;
-  s.t_s = t;
-  const int n = static_cast<int>(actuator_qpos_.size());
-  s.joint_angles_rad.resize(n);
-  s.joint_rates_rad_s.resize(n);
-  for (int i = 0; i < n; ++i) {
-    s.joint_angles_rad(i) = d->qpos[actuator_qpos_[i]];
-    s.joint_rates_rad_s(i) = d->qvel[actuator_dof_[i]];
-  }
-  if (pitch_qpos_ >= 0) {
-    s.body_pitch_rad = d->qpos[pitch_qpos_];
-    s.body_pitch_rate_rad_s = d->qvel[pitch_dof_];
-  }
-  if (attitude_qpos_ >= 0) {
-    s.body_attitude = Eigen::Map<const Eigen::Vector4d>(d->qpos + attitude_qpos_);
-    s.body_gyro_rad_s = Eigen::Map<const Eigen::Vector3d>(d->qvel + attitude_dof_);
-  }
-  for (const auto& c : contacts) s.foot_contact.push_back(c.normal_n > setup_.contact_switch_threshold_n);
-  return s;
-}
-
 PlantSnapshot RobotSystem::evaluate(double t, const Eigen::VectorXd& y, const Command* held) {
   setKinematics(y);
   PlantSnapshot p;
   p.contacts = contactForces();
-  p.sensors = readSensors(t, p.contacts);
+  p.sensors = sensor_map_.read(data_.mj(), t, p.contacts);
   p.command = held ? *held : controller_.evaluate(p.sensors);
   const int n = static_cast<int>(setup_.actuators.size());
   if (p.command.torque_n_m.size() != n)
@@ -194,7 +162,7 @@ long RobotSystem::contactMode(double, const Eigen::VectorXd& y) {
 
 Sensors RobotSystem::sensors(double t, const Eigen::VectorXd& y) {
   setKinematics(y);
-  return readSensors(t, contactForces());
+  return sensor_map_.read(data_.mj(), t, contactForces());
 }
 
 PlantSnapshot RobotSystem::snapshot(double t, const Eigen::VectorXd& y, const Command* held) { return evaluate(t, y, held); }

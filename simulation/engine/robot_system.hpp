@@ -16,6 +16,7 @@
 #include "simulation/engine/ground_contact.hpp"
 #include "simulation/engine/joint_actuators.hpp"
 #include "simulation/engine/robot_model.hpp"
+#include "simulation/engine/sensor_map.hpp"
 
 namespace vmc {
 
@@ -83,7 +84,6 @@ class RobotSystem {
  private:
   void setKinematics(const Eigen::VectorXd& y);
   std::vector<ContactForce> contactForces();
-  Sensors readSensors(double t, const std::vector<ContactForce>& contacts) const;
   PlantSnapshot evaluate(double t, const Eigen::VectorXd& y, const Command* held);
 
   RobotSetup setup_;
@@ -91,8 +91,7 @@ class RobotSystem {
   RobotData data_;
   std::vector<ContactPointSpec> contacts_;
   std::vector<int> actuator_dof_, actuator_qpos_, actuator_state_;
-  std::vector<int> sensed_qpos_, sensed_dof_;
-  int pitch_qpos_ = -1, pitch_dof_ = -1, attitude_qpos_ = -1, attitude_dof_ = -1;
+  SensorMap sensor_map_;
   int nv_ = 0, integrals_ = 0;
   Eigen::VectorXd anchor_;
 };
