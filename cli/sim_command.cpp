@@ -23,7 +23,7 @@ std::string scenarioList() {
 /// "name=value" -> (name, value), the value a finite number.
 std::pair<std::string, double> parseSet(const std::string& text) {
   const auto eq = text.find('=');
-  if (eq == std::string::npos || eq == 0) throw ParameterError("--set '" + text + "'", std::nan(""), "must be NAME=VALUE");
+  if (eq == std::string::npos || eq == 0) throw ParameterError("--set '" + text + "'", "must be NAME=VALUE");
   const std::string name = text.substr(0, eq), value = text.substr(eq + 1);
   try {
     size_t used = 0;
@@ -31,7 +31,21 @@ std::pair<std::string, double> parseSet(const std::string& text) {
     if (used != value.size()) throw std::invalid_argument(value);
     return {name, v};
   } catch (const std::exception&) {
-    throw ParameterError("--set " + name, std::nan(""), "value '" + value + "' is not a number");
+    throw ParameterError("--set " + name, "value '" + value + "' is not a number");
+  }
+}
+
+/// "X:H" -> a step at x = X m rising H m.
+GroundStep parseGroundStep(const std::string& text) {
+  const auto colon = text.find(':');
+  try {
+    if (colon == std::string::npos) throw std::invalid_argument(text);
+    size_t a = 0, b = 0;
+    const double x = std::stod(text.substr(0, colon), &a), h = std::stod(text.substr(colon + 1), &b);
+    if (a != colon || b != text.size() - colon - 1 || !std::isfinite(x) || !std::isfinite(h)) throw std::invalid_argument(text);
+    return {x, h};
+  } catch (const std::exception&) {
+    throw ParameterError("--ground-step '" + text + "'", "must be X:H in metres, e.g. 1.5:0.02");
   }
 }
 
@@ -78,6 +92,8 @@ SimCommand::SimCommand(CLI::App& parent) {
   app_->add_option("--rtol", rtol_, "CVODE relative tolerance (default: the scenario's, 1e-6)")->check(CLI::PositiveNumber);
   app_->add_option("--max-steps", max_steps_, "CVODE steps allowed per control tick before the run fails with 'too much work' "
                                              "(default 100000)")->check(CLI::PositiveNumber);
+  app_->add_option("--ground-slope", ground_slope_, "ground slope along +x, rad (uphill > 0; cvode engine)");
+  app_->add_option("--ground-step", ground_steps_, "a step in the ground at X m rising H m, as X:H (repeatable; H < 0 steps down)");
   app_->add_option("--set", sets_, "scenario parameter NAME=VALUE (repeatable; see --list)");
 }
 
@@ -90,7 +106,7 @@ int SimCommand::run() {
     }
     return 0;
   }
-  if (scenario_.empty()) throw ParameterError("scenario", std::nan(""), "is required (one of the names in vmc sim --list)");
+  if (scenario_.empty()) throw ParameterError("scenario", "is required (one of the names in vmc sim --list)");
   const Scenario& scenario = findScenario(scenario_);
   ScenarioRunOptions options;
   options.t_end_s = t_end_;
@@ -100,6 +116,13 @@ int SimCommand::run() {
   if (control_ == "continuous") options.control = ControlMode::kContinuous;
   if (control_ == "sampled") options.control = ControlMode::kSampled;
   for (const auto& s : sets_) options.overrides.insert(parseSet(s));
+  if (ground_slope_ != 0.0 || !ground_steps_.empty()) {
+    GroundProfile ground;
+    if (!(std::abs(ground_slope_) < 0.5)) throw ParameterError("--ground-slope", ground_slope_, "must be within +-0.5 rad");
+    ground.slope_rad = ground_slope_;
+    for (const auto& text : ground_steps_) ground.steps.push_back(parseGroundStep(text));
+    options.ground = ground;
+  }
   withOverrides(scenario.parameters(), options.overrides);  // validate names before any work
   const bool terminal = isatty(STDERR_FILENO) && !json_;
   SimulationReportContext context{engine_, actuator_.empty() ? scenario.build(scenario.parameters()).default_actuator : actuator_,

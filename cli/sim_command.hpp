@@ -15,7 +15,8 @@ class SimCommand : public Command {
 
  private:
   std::string scenario_, out_dir_, actuator_, engine_ = "cvode", control_;
-  std::vector<std::string> sets_;
+  std::vector<std::string> sets_, ground_steps_;
+  double ground_slope_ = 0.0;
   double t_end_ = 0.0, rtol_ = 0.0;
   long max_steps_ = 0;
   bool json_ = false, list_ = false;

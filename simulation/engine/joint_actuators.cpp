@@ -11,7 +11,7 @@ ActuatorKind parseActuatorKind(const std::string& field, const std::string& text
   if (text == "ideal") return ActuatorKind::kIdeal;
   if (text == "sea") return ActuatorKind::kSea;
   if (text == "bandlimited") return ActuatorKind::kBandlimited;
-  throw ParameterError(field + " = '" + text + "'", std::nan(""), "must be ideal, sea or bandlimited");
+  throw ParameterError(field + " = '" + text + "'", "must be ideal, sea or bandlimited");
 }
 
 std::string actuatorKindName(ActuatorKind k) {

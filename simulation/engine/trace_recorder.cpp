@@ -15,7 +15,7 @@ std::pair<bool, int> pointId(const mjModel* m, const std::string& name) {
   if (site >= 0) return {true, site};
   const int body = mj_name2id(m, mjOBJ_BODY, name.c_str());
   if (body >= 0) return {false, body};
-  throw ParameterError("trace point '" + name + "'", std::nan(""), "is neither a site nor a body of the model");
+  throw ParameterError("trace point '" + name + "'", "is neither a site nor a body of the model");
 }
 }  // namespace
 

@@ -43,7 +43,7 @@ const Scenario& findScenario(const std::string& name) {
     if (s->name() == name) return *s;
     known += (known.empty() ? "" : ", ") + s->name();
   }
-  throw ParameterError("scenario '" + name + "'", std::nan(""), "is not known (known: " + known + ")");
+  throw ParameterError("scenario '" + name + "'", "is not known (known: " + known + ")");
 }
 
 ScenarioParameters withOverrides(const ScenarioParameters& defaults, const std::map<std::string, double>& overrides) {

@@ -1,5 +1,6 @@
 #include "simulation/scenarios/scenario_runner.hpp"
 
+#include "models/parameter_error.hpp"
 #include "simulation/engine/mujoco_stepper.hpp"
 
 namespace vmc {
@@ -12,6 +13,11 @@ ScenarioRun runScenario(const Scenario& scenario, const ScenarioRunOptions& o) {
   if (o.t_end_s > 0.0) setup.options.t_end_s = o.t_end_s;
   if (o.control) setup.options.control = *o.control;
   if (o.relative_tolerance > 0.0) setup.options.integrator.relative_tolerance = o.relative_tolerance;
+  if (o.ground) {
+    if (o.engine == SimulationEngine::kMujoco)
+      throw ParameterError("ground", "MuJoCo's own stepping uses the model's flat floor; slopes and steps need the cvode engine");
+    setup.robot.ground = *o.ground;
+  }
   if (o.max_steps > 0) setup.options.integrator.max_steps_per_call = o.max_steps;
   setup.options.progress = o.progress;
 

@@ -18,6 +18,7 @@ struct ScenarioRunOptions {
   std::optional<ControlMode> control;     ///< default: the scenario's (sampled at 1 kHz)
   double relative_tolerance = 0.0;  ///< 0: the scenario's
   long max_steps = 0;               ///< CVODE steps allowed per control tick (0: the default)
+  std::optional<GroundProfile> ground;  ///< replaces the scenario's flat ground (CVODE engine only)
   std::map<std::string, double> overrides;  ///< scenario parameters
   std::function<void(double)> progress;
 };
