@@ -34,6 +34,8 @@ struct SpringTurkeyBodyEstimate {
   SerialChain leg[2];
   Eigen::Vector3d thesis_angles[2];   ///< (theta_a, theta_k, theta_h) per leg
   Eigen::Vector3d X[2], X_dot[2];
+  /// Mass centre from the hip and its rate (world x, z): the link masses of SpringTurkeyGeometry.
+  Eigen::Vector2d com_from_hip_m = Eigen::Vector2d::Zero(), com_rate_m_s = Eigen::Vector2d::Zero();
 };
 SpringTurkeyBodyEstimate estimateBody(const SpringTurkeyGeometry& g, const Sensors& s);
 
@@ -63,9 +65,39 @@ class KneeBendsController : public Controller {
 enum class WalkState : int { kDoubleSupport = 1, kLeftSupport = 2, kLeftSupport2 = 3, kRightSupport = 4, kRightSupport2 = 5 };
 std::string walkStateName(WalkState s);
 
-/// Stupid Walking (section 9.3), and with speed control switched on the `walking` extension:
-/// the double-support push modulated by the speed error and the stride by foot placement
-/// (the thesis's future work, section 9.4).
+/// Speed control for the `walking` extension (the future work of section 9.4), in the virtual
+/// model language. Single support is an inverted pendulum over the limp-ankle point foot (f_x
+/// follows from f_z and f_theta, eqs 3.6-3.7), so the speed is set where f_x is free, in double
+/// support, and by where single support begins and ends; the pendulum is the mass centre's
+/// (estimated from the joint angles and the link masses: the hip swings about it with the swing
+/// leg), omega^2 = g / h, orbital energy E = v^2 / 2 - omega^2 x^2 / 2.
+///  - Double support: a horizontal damper between the body and a frame moving at the target
+///    speed (eq 2.9 with a moving set point) plus the constant push, bounded by push_limit, goes
+///    through the dual-leg split (eqs 3.8-3.17) with the vertical and pitch components.
+///  - Single support is symmetric: entered with the mass centre a = entry_ratio v_cmd / omega
+///    behind the front foot and left a ahead of it, so the pendulum gives back the speed it got
+///    (E conserved); entered only once E carries the body over the foot at apex_speed_min, so a
+///    slow body is pushed longer instead of stalling on the foot.
+///  - Foot placement: the swing foot aims 2 a + v T_ds ahead of the support foot, v the mass
+///    centre's speed during the swing: a fast body steps further and has as long to brake in;
+///    the aim is corrected per step by the measured landing error.
+///  - Integral action, once per step: the damper's target speed += speed_gain (v_cmd - v_step),
+///    v_step from leg odometry between single-support entries (the swing leg's reaction makes
+///    the pendulum gain some energy, which the damper alone would leave as an offset).
+/// Uses the foot switches: double support begins at touchdown (touchdown_by_switch).
+struct SpeedControl {
+  bool enabled = false;                    ///< off: stupid walking
+  double command_m_s = 0.6;
+  double damping_n_s_per_m = 80.0;         ///< double-support damper to the target-speed frame
+  double push_limit_n = 25.0;              ///< |f_x| bound in double support
+  double entry_ratio = 0.7;                ///< omega a / v_cmd: the pendulum's depth
+  double apex_speed_min_m_s = 0.15;        ///< orbital-energy gate for entering single support
+  double double_support_time_s = 0.2;      ///< nominal, sets the stride
+  double speed_gain = 0.5;                 ///< target += gain (v_cmd - v_step), per step
+  double stride_gain = 0.5;                ///< aim += gain (stride - landed), per step
+};
+
+/// Stupid Walking (section 9.3), and with speed control switched on the `walking` extension.
 class WalkingController : public Controller {
  public:
   struct Parameters {
@@ -75,15 +107,16 @@ class WalkingController : public Controller {
     double stride_m = 0.36;               ///< nominal stride: swing foot lands this far ahead of the support foot
     double single_support_fraction = 0.5; ///< of the stride the body travels in single support
     double over_foot_m = 0.02;            ///< "body nearly over the foot": within this behind it
-    double push_force_n = 12.0;           ///< double-support horizontal force
+    double push_force_n = 12.0;           ///< double-support horizontal force (speed control: added to the damper's)
     double limp_delay_s = 0.04;           ///< LEFT/RIGHT_SUPPORT2: swing leg limp this long
     double swing_clearance_m = 0.05;      ///< swing foot height at mid-swing
     double swing_kp_n_m_per_rad = 40.0, swing_kd_n_m_s_per_rad = 1.2;
-    // Speed control (the `walking` scenario); zero gains: stupid walking.
-    double speed_command_m_s = 0.0;
-    double push_gain_n_s_per_m = 0.0;     ///< push += gain (v_cmd - v)
-    double placement_gain_s = 0.0;        ///< stride += gain (v - v_cmd)
-    bool touchdown_by_switch = false;     ///< leave SUPPORT2 on the foot switch instead of the delay
+    bool swing_set_point_rate = false;    ///< swing dampers relative to the set point's rate (not to rest)
+    double swing_press_m = 0.0;           ///< swing path ends this far below the ground
+    SpeedControl speed;
+    bool touchdown_by_switch = false;     ///< leave SUPPORT2 on the foot switch instead of the delay,
+                                          ///< the swing leg held on its landing set point meanwhile
+    double touchdown_timeout_s = 0.2;     ///< with switches: double support anyway after this
     WalkState initial_state = WalkState::kLeftSupport;
   };
   explicit WalkingController(Parameters p);
@@ -96,21 +129,43 @@ class WalkingController : public Controller {
 
   int supportTransitions() const { return transitions_; }  ///< left <-> right support changes ("steps")
   const Parameters& parameters() const { return p_; }
+  double targetSpeed_m_s() const { return target_speed_m_s_; }  ///< the double-support damper's frame speed
+  double lastStepSpeed_m_s() const { return step_speed_m_s_; }  ///< odometry, between single-support entries
 
  private:
   int supportLeg() const;      ///< 0 left, 1 right, -1 double support
-  double strideNow() const;
-  double pushNow() const;
+  int frontLeg() const;        ///< double support: the leg single support goes to next
+  double omega_rad_s() const;  ///< linear inverted pendulum: sqrt(g / h)
+  double entryDistance_m() const;  ///< single support begins with the body this far behind the front foot
+  double exitDistance_m() const;   ///< and ends this far ahead of the support foot
+  double strideNow(const SpringTurkeyBodyEstimate& b) const;  ///< the planned stride
+  double strideAim(const SpringTurkeyBodyEstimate& b) const;  ///< the swing set point's (corrected for the landing error)
+  double pushNow(const SpringTurkeyBodyEstimate& b) const;
   double speedEstimate(const SpringTurkeyBodyEstimate& b) const;
+  /// The horizontal position (and rate) the state machine measures from foot `leg`: the hip's
+  /// (stupid walking, as the thesis) or, with speed control, the mass centre's (the inverted
+  /// pendulum's; the hip swings about it as the swing leg moves).
+  double progress_m(const SpringTurkeyBodyEstimate& b, int leg) const;
+  double progressRate_m_s(const SpringTurkeyBodyEstimate& b, int leg) const;
+  bool readyForSingleSupport(const SpringTurkeyBodyEstimate& b) const;
+  void enterSingleSupport(const Sensors& s, const SpringTurkeyBodyEstimate& b, int front);
+  Eigen::Vector2d swingTorques(const Sensors& s, const SpringTurkeyBodyEstimate& b, int leg, Eigen::Vector4d* q_set,
+                               Command* c) const;
 
   Parameters p_;
   WalkState state_;
   WalkState next_support_;          ///< the single-support state double support leads to
   double state_entered_s_ = 0.0;
-  double speed_at_step_m_s_ = 0.0;  ///< the speed estimate latched at the last transition
   Eigen::Vector2d swing_start_{0.0, 0.0};  ///< swing foot from the support foot when the swing began
+  bool swing_start_known_ = false;
   int transitions_ = 0;
   int last_support_ = -1;
+  // Speed control: leg odometry (world x of the support foot, from the kinematics alone).
+  double support_foot_x_m_ = 0.0;
+  double last_entry_t_s_ = 0.0, last_entry_x_m_ = 0.0;
+  bool have_entry_ = false;
+  double target_speed_m_s_ = 0.0, step_speed_m_s_ = 0.0, stride_trim_m_ = 0.0;
+  double planned_stride_m_ = 0.0;  ///< latched when single support ends
 };
 
 }  // namespace vmc

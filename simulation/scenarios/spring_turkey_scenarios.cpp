@@ -203,15 +203,12 @@ class KneeBends : public Scenario {
 
 // ------------------------------------------------------------------------ walking (9.3, beyond)
 
+/// Parameters both walkers share: the body's virtual components and the swing leg's.
 ScenarioParameters walkingParameters() {
   ScenarioParameters p = robotParameters();
   const WalkingController::Parameters d;
   p.insert({{"height", {d.height_m, "m", "nominal hip height (section 9.3: 52 cm)"}},
-            {"stride", {d.stride_m, "m", "nominal stride length"}},
-            {"single_support_fraction", {d.single_support_fraction, "-", "fraction of the stride travelled in single support"}},
-            {"over_foot", {0.12, "m", "single support starts when the body is this close behind the front foot"}},
             {"push", {5.0, "N", "double-support horizontal force"}},
-            {"limp_delay", {d.limp_delay_s, "s", "SUPPORT2 delay with the swing leg limp"}},
             {"swing_clearance", {d.swing_clearance_m, "m", "swing foot height at mid-swing"}},
             {"swing_kp", {d.swing_kp_n_m_per_rad, "N m/rad", "swing-leg joint springs"}},
             {"swing_kd", {d.swing_kd_n_m_s_per_rad, "N m s/rad", "swing-leg joint dampers"}},
@@ -227,11 +224,7 @@ ScenarioParameters walkingParameters() {
 WalkingController::Parameters walkingController(const ScenarioParameters& p) {
   WalkingController::Parameters c;
   c.height_m = p.at("height").value;
-  c.stride_m = p.at("stride").value;
-  c.single_support_fraction = p.at("single_support_fraction").value;
-  c.over_foot_m = p.at("over_foot").value;
   c.push_force_n = p.at("push").value;
-  c.limp_delay_s = p.at("limp_delay").value;
   c.swing_clearance_m = p.at("swing_clearance").value;
   c.swing_kp_n_m_per_rad = p.at("swing_kp").value;
   c.swing_kd_n_m_s_per_rad = p.at("swing_kd").value;
@@ -240,13 +233,61 @@ WalkingController::Parameters walkingController(const ScenarioParameters& p) {
   c.body.k_pitch_n_m_per_rad = p.at("k_pitch").value;
   c.body.b_pitch_n_m_s_per_rad = p.at("b_pitch").value;
   c.body.gravity_force_n = p.at("gravity_force").value;
-  requirePositive("stride", c.stride_m, "m");
   requirePositive("height", c.height_m, "m");
+  if (c.height_m >= 0.98 * (kGeometry.thigh_m + kGeometry.shin_m))
+    throw ParameterError("height", c.height_m, "must be below the legs' reach (0.59 m)");
+  return c;
+}
+
+/// Stupid walking's own walking parameters (section 9.3: "nominal stride length and percent of
+/// stride length spent in single support", found by trial and error as on the robot).
+ScenarioParameters stupidWalkingParameters() {
+  ScenarioParameters p = walkingParameters();
+  const WalkingController::Parameters d;
+  p.insert({{"stride", {d.stride_m, "m", "nominal stride length"}},
+            {"single_support_fraction", {d.single_support_fraction, "-", "fraction of the stride travelled in single support"}},
+            {"over_foot", {0.12, "m", "single support starts when the body is this close behind the front foot"}},
+            {"limp_delay", {d.limp_delay_s, "s", "SUPPORT2 delay with the swing leg limp"}}});
+  return p;
+}
+
+WalkingController::Parameters stupidWalkingController(const ScenarioParameters& p) {
+  WalkingController::Parameters c = walkingController(p);
+  c.stride_m = p.at("stride").value;
+  c.single_support_fraction = p.at("single_support_fraction").value;
+  c.over_foot_m = p.at("over_foot").value;
+  c.limp_delay_s = p.at("limp_delay").value;
+  requirePositive("stride", c.stride_m, "m");
   requireNonNegative("limp_delay", c.limp_delay_s, "s");
   if (!(c.single_support_fraction > 0.0 && c.single_support_fraction < 1.0))
     throw ParameterError("single_support_fraction", c.single_support_fraction, "must be in (0, 1)");
-  if (c.height_m >= 0.98 * (kGeometry.thigh_m + kGeometry.shin_m))
-    throw ParameterError("height", c.height_m, "must be below the legs' reach (0.59 m)");
+  return c;
+}
+
+/// The walking extension: the shared components plus speed control and the switches' touchdown.
+WalkingController::Parameters speedControlledController(const ScenarioParameters& p) {
+  WalkingController::Parameters c = walkingController(p);
+  SpeedControl& v = c.speed;
+  v.enabled = true;
+  v.command_m_s = p.at("speed_command").value;
+  v.damping_n_s_per_m = p.at("speed_damping").value;
+  v.push_limit_n = p.at("push_limit").value;
+  v.entry_ratio = p.at("entry_ratio").value;
+  v.apex_speed_min_m_s = p.at("apex_speed_min").value;
+  v.double_support_time_s = p.at("double_support_time").value;
+  v.speed_gain = p.at("speed_gain").value;
+  v.stride_gain = p.at("stride_gain").value;
+  c.touchdown_by_switch = p.at("touchdown_by_switch").value != 0.0;
+  c.touchdown_timeout_s = p.at("touchdown_timeout").value;
+  c.swing_set_point_rate = p.at("swing_set_point_rate").value != 0.0;
+  c.swing_press_m = p.at("swing_press").value;
+  requirePositive("speed_command", v.command_m_s, "m/s");
+  requireNonNegative("speed_damping", v.damping_n_s_per_m, "N s/m");
+  requirePositive("push_limit", v.push_limit_n, "N");
+  requireNonNegative("double_support_time", v.double_support_time_s, "s");
+  requirePositive("touchdown_timeout", c.touchdown_timeout_s, "s");
+  if (!(v.entry_ratio > 0.0 && v.entry_ratio < 1.0))
+    throw ParameterError("entry_ratio", v.entry_ratio, "must be in (0, 1): the pendulum must pass over the foot");
   return c;
 }
 
@@ -280,7 +321,7 @@ WalkStats walkStats(const TraceTable& t, double nominal_height, int steady_after
   return w;
 }
 
-std::vector<TraceFigureSpec> walkingFigures(const std::string& name, const std::string& title) {
+std::vector<TraceFigureSpec> walkingFigures(const std::string& name, const std::string& title, bool speed_control) {
   std::vector<TracePanel> p = {
       {"body x", "x (m)", {{"q_root_x", "x", false}}},
       {"body height", "z (m)", {{"z_set_m", "set point", true}, {"q_root_z", "z", false}}},
@@ -288,6 +329,10 @@ std::vector<TraceFigureSpec> walkingFigures(const std::string& name, const std::
       {"virtual forces", "force (N, N m)", {{"F_x_n", "F_x", false}, {"F_z_n", "F_z", false}, {"F_theta_n_m", "F_theta", false}}},
       {"state machine (1 DS, 2 LS, 3 LS2, 4 RS, 5 RS2)", "state", {{"state", "state", false}}},
       {"speed", "v (m/s)", {{"speed_m_s", "estimate (kinematics)", false}}}};
+  if (speed_control)
+    p.back().series = {{"speed_m_s", "mass centre (kinematics)", false},
+                       {"target_speed_m_s", "damper frame", true},
+                       {"step_speed_m_s", "per step (odometry)", true}};
   for (const std::string& j : springTurkeyJoints()) {
     p.push_back({j + " torque", "torque (N m)", {{"tau_d_" + j, "desired", true}, {"tau_" + j, "actual", false}}});
     p.push_back({j + " angle", "angle (rad)", {{"q_set_" + j, "swing set point", true}, {"q_" + j, "actual", false}}});
@@ -322,12 +367,12 @@ class StupidWalking : public Scenario {
     return "Spring Turkey Stupid Walking (thesis 9.3, Table 9.1, Figure 9-4): >= 8 steps at about 0.6 m/s, no speed control";
   }
   ScenarioParameters parameters() const override {
-    ScenarioParameters p = walkingParameters();
+    ScenarioParameters p = stupidWalkingParameters();
     p.insert({"duration", {8.0, "s", "simulated time"}});
     return p;
   }
   ScenarioSetup build(const ScenarioParameters& p) const override {
-    ScenarioSetup s = walkingSetup(p, walkingController(p));
+    ScenarioSetup s = walkingSetup(p, stupidWalkingController(p));
     s.options.t_end_s = p.at("duration").value;
     const double height = p.at("height").value;
     s.evaluate = [height](const SimulationResult& r) {
@@ -344,7 +389,7 @@ class StupidWalking : public Scenario {
                    {"knee_saturated_fraction", st.knee_saturated_fraction}, {"distance", w.mean_speed * st.duration_s}};
       return e;
     };
-    s.figures = walkingFigures("stupid_walking", "Stupid Walking (thesis Figure 9-6)");
+    s.figures = walkingFigures("stupid_walking", "Stupid Walking (thesis Figure 9-6)", false);
     return s;
   }
 };
@@ -353,28 +398,37 @@ class Walking : public Scenario {
  public:
   std::string name() const override { return "walking"; }
   std::string summary() const override {
-    return "Spring Turkey walking 100 steps at a commanded speed: double-support push modulated by the speed error "
-           "(and optional foot placement), beyond the thesis (its 9.4 future work)";
+    return "Spring Turkey walking 100 steps at a commanded speed (thesis 9.4 future work): inverted-pendulum single "
+           "support entered and left symmetrically, a double-support damper to the target speed, foot placement";
   }
   ScenarioParameters parameters() const override {
     ScenarioParameters p = walkingParameters();
-    p.insert({{"speed_command", {0.6, "m/s", "commanded walking speed"}},
-              {"push_gain", {10.0, "N s/m", "double-support push per m/s of speed error (latched each step)"}},
-              {"placement_gain", {0.0, "s", "stride lengthening per m/s of excess speed"}},
+    // The damper does the pushing (and the braking): no constant push on top.
+    p["push"] = {0.0, "N", "constant double-support horizontal force, added to the speed damper's"};
+    const SpeedControl d;
+    p.insert({{"speed_command", {d.command_m_s, "m/s", "commanded walking speed"}},
+              {"speed_damping", {d.damping_n_s_per_m, "N s/m", "double-support horizontal damper to a frame moving at the target speed"}},
+              {"push_limit", {d.push_limit_n, "N", "bound on the double-support horizontal force"}},
+              {"entry_ratio", {d.entry_ratio, "-", "omega a / v_cmd: single support from a behind to a ahead of the foot"}},
+              {"apex_speed_min", {d.apex_speed_min_m_s, "m/s", "orbital-energy gate: enter single support only if the pendulum passes the foot this fast"}},
+              {"double_support_time", {d.double_support_time_s, "s", "nominal double-support time (sets the stride)"}},
+              {"speed_gain", {d.speed_gain, "-", "per-step correction of the target speed by the measured step speed"}},
+              {"stride_gain", {d.stride_gain, "-", "per-step correction of the swing aim by the landing error"}},
+              {"touchdown_by_switch", {1.0, "-", "1: leave SUPPORT2 on the foot switch (else after the delay)"}},
+              {"touchdown_timeout", {0.2, "s", "with the switch: double support anyway after this"}},
+              {"swing_set_point_rate", {1.0, "-", "1: swing dampers relative to the set point's rate"}},
+              {"swing_press", {0.01, "m", "swing path ends this far below the ground"}},
               {"target_steps", {100.0, "-", "steps to walk"}},
-              {"duration", {90.0, "s", "simulated time limit"}}});
+              {"duration", {70.0, "s", "simulated time (about 130 steps)"}}});
     return p;
   }
   ScenarioSetup build(const ScenarioParameters& p) const override {
-    WalkingController::Parameters c = walkingController(p);
-    c.speed_command_m_s = p.at("speed_command").value;
-    c.push_gain_n_s_per_m = p.at("push_gain").value;
-    c.placement_gain_s = p.at("placement_gain").value;
-    requirePositive("speed_command", c.speed_command_m_s, "m/s");
+    const WalkingController::Parameters c = speedControlledController(p);
+    const SpeedControl& v = c.speed;
     ScenarioSetup s = walkingSetup(p, c);
     s.options.t_end_s = p.at("duration").value;
     s.options.trace_period_s = 0.01;
-    const double height = c.height_m, command = c.speed_command_m_s, target = p.at("target_steps").value;
+    const double height = c.height_m, command = v.command_m_s, target = p.at("target_steps").value;
     s.evaluate = [height, command, target](const SimulationResult& r) {
       const WalkStats w = walkStats(r.trace, height, 10);
       const TraceStats st = traceStats(r.trace);
@@ -388,7 +442,7 @@ class Walking : public Scenario {
                    {"pitch_max", w.pitch_max}, {"saturated_fraction", st.saturated_fraction}};
       return e;
     };
-    s.figures = walkingFigures("walking", "Walking with speed control");
+    s.figures = walkingFigures("walking", "Walking with speed control", true);
     return s;
   }
 };

@@ -1,0 +1,136 @@
+// Spring Turkey (thesis chapter 9) end to end through runScenario: knee bends on series elastic
+// actuators (section 9.2), Stupid Walking as the thesis ran it (section 9.3: no speed control),
+// and the walking extension with speed control (section 9.4's future work) at two commanded
+// speeds; plus the mass-centre estimate the speed control's inverted pendulum is measured with.
+//
+// Run times (Release, one core of a shared two-core machine): knee bends ~1 s (sampled, 6 s),
+// Stupid Walking ~2 s (sampled, 8 s), each walking run ~3-6 s (continuous control, 60 s).
+#include <cmath>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "models/parameter_error.hpp"
+#include "simulation/controllers/spring_turkey_controllers.hpp"
+#include "simulation/scenarios/scenario_factories.hpp"
+#include "simulation/scenarios/scenario_runner.hpp"
+
+namespace vmc {
+namespace {
+
+const Scenario& springTurkeyScenario(const std::string& name) {
+  static const std::vector<std::unique_ptr<Scenario>> scenarios = springTurkeyScenarios();
+  for (const auto& s : scenarios)
+    if (s->name() == name) return *s;
+  throw std::out_of_range("no Spring Turkey scenario " + name);
+}
+
+double metric(const ScenarioRun& run, const std::string& name) {
+  for (const auto& [n, v] : run.evaluation.metrics)
+    if (n == name) return v;
+  throw std::out_of_range("no metric " + name);
+}
+
+std::string describe(const ScenarioRun& run) {
+  std::string s = run.sim.failure + run.sim.stop_reason;
+  for (const auto& c : run.evaluation.criteria)
+    s += "\n  " + c.name + " = " + std::to_string(c.value) + " (" + c.limit + ")" + (c.pass ? "" : "  FAILED");
+  return s;
+}
+
+Sensors legSensors(double pitch, const Eigen::Vector4d& q, const Eigen::Vector4d& q_dot, double pitch_rate) {
+  Sensors s;
+  s.body_pitch_rad = pitch;
+  s.body_pitch_rate_rad_s = pitch_rate;
+  s.joint_angles_rad = q;
+  s.joint_rates_rad_s = q_dot;
+  return s;
+}
+
+// ------------------------------------------------------------------ the mass-centre estimate
+
+TEST(SpringTurkeyMassCentre, StraightLegsPutItOnTheHipLineBelowTheTorsoCentre) {
+  // Torso 8 kg 5 cm above the hip, 0.5 kg links at mid-length of 0.30 m thighs and shins:
+  // z = (8 * 0.05 - 2 * 0.5 * (0.15 + 0.45)) / 10 = -0.02 m.
+  const SpringTurkeyGeometry g;
+  const SpringTurkeyBodyEstimate b = estimateBody(g, legSensors(0.0, Eigen::Vector4d::Zero(), Eigen::Vector4d::Zero(), 0.0));
+  EXPECT_NEAR(b.com_from_hip_m(0), 0.0, 1e-12);
+  EXPECT_NEAR(b.com_from_hip_m(1), -0.02, 1e-12);
+  EXPECT_NEAR(b.com_rate_m_s.norm(), 0.0, 1e-12);
+}
+
+TEST(SpringTurkeyMassCentre, RateIsTheDerivativeOfThePosition) {
+  const SpringTurkeyGeometry g;
+  const Eigen::Vector4d q(0.3, 0.6, -0.4, 0.2), q_dot(1.5, -2.0, 3.0, 0.7);
+  const double pitch = 0.1, pitch_rate = -0.8, h = 1e-6;
+  const SpringTurkeyBodyEstimate b = estimateBody(g, legSensors(pitch, q, q_dot, pitch_rate));
+  const SpringTurkeyBodyEstimate plus = estimateBody(g, legSensors(pitch + h * pitch_rate, q + h * q_dot, q_dot, pitch_rate));
+  const SpringTurkeyBodyEstimate minus = estimateBody(g, legSensors(pitch - h * pitch_rate, q - h * q_dot, q_dot, pitch_rate));
+  const Eigen::Vector2d numeric = (plus.com_from_hip_m - minus.com_from_hip_m) / (2.0 * h);
+  EXPECT_NEAR((b.com_rate_m_s - numeric).norm(), 0.0, 1e-7);
+}
+
+// ------------------------------------------------------------------ the scenarios
+
+TEST(SpringTurkeyScenarios, KneeBendsFollowTheSetPointOnSeriesElasticActuators) {
+  const ScenarioRun run = runScenario(springTurkeyScenario("knee-bends"), {});  // default: sea, sampled at 1 kHz
+  ASSERT_TRUE(run.pass) << describe(run);
+  EXPECT_GE(metric(run, "cycles"), 2.9);
+  EXPECT_NEAR(metric(run, "height_swing_ratio"), 1.0, 0.05);
+  EXPECT_LT(metric(run, "x_dev_max"), 0.015);
+  EXPECT_LT(metric(run, "pitch_max"), 0.01);
+  EXPECT_LT(metric(run, "foot_slip_max"), 0.005);
+}
+
+TEST(SpringTurkeyScenarios, StupidWalkingWalksTheThesisStepsWithAConstantPush) {
+  const ScenarioRun run = runScenario(springTurkeyScenario("stupid-walking"), {});  // ideal, sampled, 8 s
+  ASSERT_TRUE(run.pass) << describe(run);
+  EXPECT_GE(metric(run, "steps"), 10);  // the thesis: 8 steps in 5 s
+  EXPECT_NEAR(metric(run, "mean_speed"), 0.63, 0.03);
+  EXPECT_LT(metric(run, "height_dev_max"), 0.035);
+  // No speed control: the double-support force is the constant 5 N push (zero in single support).
+  std::set<double> pushes;
+  const TraceTable& t = run.sim.trace;
+  for (const auto& row : t.rows) pushes.insert(row[t.column("push_n")]);
+  EXPECT_EQ(pushes, (std::set<double>{0.0, 5.0}));
+}
+
+class WalkingAtCommandedSpeed : public ::testing::TestWithParam<double> {};
+
+TEST_P(WalkingAtCommandedSpeed, WalksAHundredStepsAtTheCommand) {
+  ScenarioRunOptions o;
+  o.control = ControlMode::kContinuous;  // 0.3 s wall per simulated second sampled, ~0.07 continuous
+  o.t_end_s = 60.0;                      // about 110 steps
+  o.overrides = {{"speed_command", GetParam()}};
+  const ScenarioRun run = runScenario(springTurkeyScenario("walking"), o);
+  ASSERT_TRUE(run.pass) << describe(run);
+  EXPECT_GE(metric(run, "steps"), 100);
+  EXPECT_LT(std::abs(metric(run, "speed_error")), 0.01);
+  EXPECT_LT(metric(run, "height_dev_max"), 0.02);
+  EXPECT_LT(metric(run, "pitch_max"), 0.05);
+}
+
+INSTANTIATE_TEST_SUITE_P(SpringTurkeyScenarios, WalkingAtCommandedSpeed, ::testing::Values(0.5, 0.7));
+
+TEST(SpringTurkeyScenarios, WalkingKeepsItsSpeedOnSeriesElasticActuators) {
+  // The virtual components of the walking controller are slow enough for 20 Hz SEAs (chapters 6-8).
+  ScenarioRunOptions o;
+  o.actuator = "sea";
+  o.control = ControlMode::kContinuous;
+  o.t_end_s = 60.0;
+  const ScenarioRun run = runScenario(springTurkeyScenario("walking"), o);
+  ASSERT_TRUE(run.pass) << describe(run);
+  EXPECT_LT(std::abs(metric(run, "speed_error")), 0.01);
+}
+
+TEST(SpringTurkeyScenarios, WalkingRejectsAPendulumThatCannotPassTheFoot) {
+  try {
+    springTurkeyScenario("walking").build(withOverrides(springTurkeyScenario("walking").parameters(), {{"entry_ratio", 1.2}}));
+    FAIL() << "entry_ratio 1.2 accepted";
+  } catch (const ParameterError& e) {
+    EXPECT_NE(std::string(e.what()).find("entry_ratio"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace vmc
