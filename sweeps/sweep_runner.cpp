@@ -15,6 +15,7 @@
 
 #include "models/parameter_error.hpp"
 #include "sweeps/analyze_job.hpp"
+#include "sweeps/parallel_executor.hpp"
 
 namespace vmc {
 
@@ -144,20 +145,20 @@ SweepSummary runSweep(const SweepSpec& spec, const SweepOptions& options, const 
   std::FILE* out = std::fopen(journal.c_str(), "ab");
   if (!out) throw std::runtime_error("cannot write " + journal.string());
   std::mutex write_lock;
-  std::atomic<long> next{0}, completed{0};
+  std::atomic<long> completed{0};
   Progress progress(options.progress && group.rank() == 0, static_cast<long>(todo.size()));
-  const auto worker = [&]() {
-    for (long k; (k = next++) < static_cast<long>(todo.size());) {
+  try {
+    runParallel(todo.size(), options.threads, [&](size_t k) {
       const std::string line = row(spec, todo[k], points[todo[k]]) + "\n";
       std::lock_guard<std::mutex> lock(write_lock);
       std::fwrite(line.data(), 1, line.size(), out);
       std::fflush(out);  // in the kernel's hands from here: survives SIGKILL of this process
       progress.update(++completed);
-    }
-  };
-  std::vector<std::thread> threads;
-  for (int t = 0; t < options.threads; ++t) threads.emplace_back(worker);
-  for (std::thread& t : threads) t.join();
+    });
+  } catch (...) {
+    std::fclose(out);
+    throw;
+  }
   std::fclose(out);
   summary.computed = completed;
   group.barrier();  // all ranks' journals complete

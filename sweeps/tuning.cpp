@@ -15,6 +15,7 @@
 #include "models/linear/toml_file.hpp"
 #include "models/parameter_error.hpp"
 #include "sweeps/analyze_job.hpp"
+#include "sweeps/parallel_executor.hpp"
 
 namespace vmc {
 
@@ -232,13 +233,8 @@ TuneResult tune(const TuneSpec& spec, int threads) {
     for (const TuneVariable& v : spec.variables) x.push_back(std::uniform_real_distribution<double>(v.from, v.to)(rng));
     starts.push_back(x);
   }
-  std::atomic<size_t> next{0};
-  std::vector<std::thread> pool;
-  for (int t = 0; t < std::max(1, std::min<int>(threads, static_cast<int>(starts.size()))); ++t)
-    pool.emplace_back([&]() {
-      for (size_t k; (k = next++) < starts.size();) runStart(spec, evaluator, log, starts[k], spec.seed + 7919u * k);
-    });
-  for (std::thread& t : pool) t.join();
+  // The starts go through the sweeps' executor; each thread seeds NLopt's thread-local generator.
+  runParallel(starts.size(), threads, [&](size_t k) { runStart(spec, evaluator, log, starts[k], spec.seed + 7919u * k); });
   TuneResult r;
   r.evaluations = log.evaluations;
   r.start = evaluator.evaluate(given);
