@@ -4,18 +4,15 @@
 
 #include <gtest/gtest.h>
 
+#include "simulation_test_support.hpp"
+
 #include "analysis/lti/frequency_response.hpp"
 #include "simulation/engine/simulator.hpp"
 
 namespace vmc {
 namespace {
 
-/// No actuated joints: the plant alone.
-class NoController : public Controller {
- public:
-  std::vector<std::string> actuatedJoints() const override { return {}; }
-  Command evaluate(const Sensors&) const override { return {}; }
-};
+using test::NoController;
 
 /// A Cartesian virtual spring-damper from a fixed point to the double pendulum's tip (thesis eq
 /// 5.2 with linear k and b), mapped to torques through the closed-form Jacobian (2.7).

@@ -8,33 +8,16 @@
 
 #include "models/mechanisms/foot_kinematics.hpp"
 #include "simulation/controllers/foot_controllers.hpp"
-#include "simulation/scenarios/scenario_factories.hpp"
 #include "simulation/scenarios/scenario_runner.hpp"
+#include "simulation_test_support.hpp"
 
 namespace vmc {
 namespace {
 
+using test::describe;
+using test::metric;
+
 const FootGeometry kLinks{};
-
-const Scenario& footScenario(const std::string& name) {
-  static const std::vector<std::unique_ptr<Scenario>> scenarios = footScenarios();
-  for (const auto& s : scenarios)
-    if (s->name() == name) return *s;
-  throw std::out_of_range("no foot scenario " + name);
-}
-
-double metric(const ScenarioRun& run, const std::string& name) {
-  for (const auto& [n, v] : run.evaluation.metrics)
-    if (n == name) return v;
-  throw std::out_of_range("no metric " + name);
-}
-
-std::string describe(const ScenarioRun& run) {
-  std::string s = run.sim.failure + run.sim.stop_reason;
-  for (const auto& c : run.evaluation.criteria)
-    s += "\n  " + c.name + " = " + std::to_string(c.value) + " (" + c.limit + ")" + (c.pass ? "" : "  FAILED");
-  return s;
-}
 
 double at(const TraceTable& t, size_t row, const std::string& column) { return t.rows[row][t.column(column)]; }
 
@@ -64,7 +47,7 @@ FootTopSchedule simpleSchedule() {
 const ScenarioRun& defaultRun(const std::string& name) {
   static std::map<std::string, ScenarioRun> runs;
   auto it = runs.find(name);
-  if (it == runs.end()) it = runs.emplace(name, runScenario(footScenario(name), {})).first;
+  if (it == runs.end()) it = runs.emplace(name, runScenario(findScenario(name), {})).first;
   return it->second;
 }
 

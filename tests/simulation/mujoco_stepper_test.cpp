@@ -10,15 +10,12 @@
 #include <gtest/gtest.h>
 
 #include "simulation/engine/mujoco_stepper.hpp"
+#include "simulation_test_support.hpp"
 
 namespace vmc {
 namespace {
 
-class NoController : public Controller {
- public:
-  std::vector<std::string> actuatedJoints() const override { return {}; }
-  Command evaluate(const Sensors&) const override { return {}; }
-};
+using test::NoController;
 
 /// Joint PD holding joints at a pose (Spring Turkey's legs by default); NaN torques after
 /// `nan_after_s` (a broken controller, for the failure path).

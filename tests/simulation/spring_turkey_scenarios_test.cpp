@@ -12,31 +12,14 @@
 
 #include "models/parameter_error.hpp"
 #include "simulation/controllers/spring_turkey_controllers.hpp"
-#include "simulation/scenarios/scenario_factories.hpp"
 #include "simulation/scenarios/scenario_runner.hpp"
+#include "simulation_test_support.hpp"
 
 namespace vmc {
 namespace {
 
-const Scenario& springTurkeyScenario(const std::string& name) {
-  static const std::vector<std::unique_ptr<Scenario>> scenarios = springTurkeyScenarios();
-  for (const auto& s : scenarios)
-    if (s->name() == name) return *s;
-  throw std::out_of_range("no Spring Turkey scenario " + name);
-}
-
-double metric(const ScenarioRun& run, const std::string& name) {
-  for (const auto& [n, v] : run.evaluation.metrics)
-    if (n == name) return v;
-  throw std::out_of_range("no metric " + name);
-}
-
-std::string describe(const ScenarioRun& run) {
-  std::string s = run.sim.failure + run.sim.stop_reason;
-  for (const auto& c : run.evaluation.criteria)
-    s += "\n  " + c.name + " = " + std::to_string(c.value) + " (" + c.limit + ")" + (c.pass ? "" : "  FAILED");
-  return s;
-}
+using test::describe;
+using test::metric;
 
 Sensors legSensors(double pitch, const Eigen::Vector4d& q, const Eigen::Vector4d& q_dot, double pitch_rate) {
   Sensors s;
@@ -73,7 +56,7 @@ TEST(SpringTurkeyMassCentre, RateIsTheDerivativeOfThePosition) {
 // ------------------------------------------------------------------ the scenarios
 
 TEST(SpringTurkeyScenarios, KneeBendsFollowTheSetPointOnSeriesElasticActuators) {
-  const ScenarioRun run = runScenario(springTurkeyScenario("knee-bends"), {});  // default: sea, sampled at 1 kHz
+  const ScenarioRun run = runScenario(findScenario("knee-bends"), {});  // default: sea, sampled at 1 kHz
   ASSERT_TRUE(run.pass) << describe(run);
   EXPECT_GE(metric(run, "cycles"), 2.9);
   EXPECT_NEAR(metric(run, "height_swing_ratio"), 1.0, 0.05);
@@ -83,7 +66,7 @@ TEST(SpringTurkeyScenarios, KneeBendsFollowTheSetPointOnSeriesElasticActuators) 
 }
 
 TEST(SpringTurkeyScenarios, StupidWalkingWalksTheThesisStepsWithAConstantPush) {
-  const ScenarioRun run = runScenario(springTurkeyScenario("stupid-walking"), {});  // ideal, sampled, 8 s
+  const ScenarioRun run = runScenario(findScenario("stupid-walking"), {});  // ideal, sampled, 8 s
   ASSERT_TRUE(run.pass) << describe(run);
   EXPECT_GE(metric(run, "steps"), 10);  // the thesis: 8 steps in 5 s
   EXPECT_NEAR(metric(run, "mean_speed"), 0.63, 0.03);
@@ -102,7 +85,7 @@ TEST_P(WalkingAtCommandedSpeed, WalksAHundredStepsAtTheCommand) {
   o.control = ControlMode::kContinuous;  // 0.3 s wall per simulated second sampled, ~0.07 continuous
   o.t_end_s = 60.0;                      // about 110 steps
   o.overrides = {{"speed_command", GetParam()}};
-  const ScenarioRun run = runScenario(springTurkeyScenario("walking"), o);
+  const ScenarioRun run = runScenario(findScenario("walking"), o);
   ASSERT_TRUE(run.pass) << describe(run);
   EXPECT_GE(metric(run, "steps"), 100);
   EXPECT_LT(std::abs(metric(run, "speed_error")), 0.01);
@@ -118,14 +101,14 @@ TEST(SpringTurkeyScenarios, WalkingKeepsItsSpeedOnSeriesElasticActuators) {
   o.actuator = "sea";
   o.control = ControlMode::kContinuous;
   o.t_end_s = 60.0;
-  const ScenarioRun run = runScenario(springTurkeyScenario("walking"), o);
+  const ScenarioRun run = runScenario(findScenario("walking"), o);
   ASSERT_TRUE(run.pass) << describe(run);
   EXPECT_LT(std::abs(metric(run, "speed_error")), 0.01);
 }
 
 TEST(SpringTurkeyScenarios, WalkingRejectsAPendulumThatCannotPassTheFoot) {
   try {
-    springTurkeyScenario("walking").build(withOverrides(springTurkeyScenario("walking").parameters(), {{"entry_ratio", 1.2}}));
+    findScenario("walking").build(withOverrides(findScenario("walking").parameters(), {{"entry_ratio", 1.2}}));
     FAIL() << "entry_ratio 1.2 accepted";
   } catch (const ParameterError& e) {
     EXPECT_NE(std::string(e.what()).find("entry_ratio"), std::string::npos) << e.what();
