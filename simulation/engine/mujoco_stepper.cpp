@@ -67,8 +67,8 @@ std::string badValueReport(const mjData* d, const WarningCounts& before, double 
   return "";
 }
 
-/// The setup with the model reloaded for native stepping and the actuators checked against the
-/// controller the way RobotSystem checks them.
+/// The setup with the model reloaded for native stepping and the actuators matched to the
+/// controller (as RobotSystem matches them).
 RobotSetup nativeSetup(const RobotSetup& setup, const Controller& controller, double timestep_s) {
   if (!setup.model) throw std::invalid_argument("simulateMujoco: the setup has no model");
   RobotSetup s = setup;
@@ -76,17 +76,7 @@ RobotSetup nativeSetup(const RobotSetup& setup, const Controller& controller, do
   mjModel* m = const_cast<mjModel*>(s.model->mj());  // just loaded, shared with no one yet
   m->opt.timestep = timestep_s;
   m->opt.integrator = mjINT_EULER;
-  const std::vector<std::string> joints = controller.actuatedJoints();
-  if (joints.size() != s.actuators.size())
-    throw std::invalid_argument("controller drives " + std::to_string(joints.size()) + " joints but " +
-                                std::to_string(s.actuators.size()) + " actuators are given");
-  for (size_t i = 0; i < joints.size(); ++i) {
-    if (s.actuators[i].joint.empty()) s.actuators[i].joint = joints[i];
-    if (s.actuators[i].joint != joints[i])
-      throw std::invalid_argument("actuator " + std::to_string(i) + " is for joint '" + s.actuators[i].joint +
-                                  "', the controller expects '" + joints[i] + "'");
-    validate(s.actuators[i]);
-  }
+  matchActuatorsToController(s.actuators, controller);
   return s;
 }
 

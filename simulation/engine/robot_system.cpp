@@ -7,21 +7,28 @@
 
 namespace vmc {
 
+void matchActuatorsToController(std::vector<JointActuatorSpec>& actuators, const Controller& controller) {
+  const std::vector<std::string> joints = controller.actuatedJoints();
+  if (joints.size() != actuators.size())
+    throw std::invalid_argument("controller drives " + std::to_string(joints.size()) + " joints but " +
+                                std::to_string(actuators.size()) + " actuators are given");
+  for (size_t i = 0; i < joints.size(); ++i) {
+    if (actuators[i].joint.empty()) actuators[i].joint = joints[i];
+    if (actuators[i].joint != joints[i])
+      throw std::invalid_argument("actuator " + std::to_string(i) + " is for joint '" + actuators[i].joint +
+                                  "', the controller expects '" + joints[i] + "'");
+    validate(actuators[i]);
+  }
+}
+
 RobotSystem::RobotSystem(RobotSetup setup, Controller& controller)
     : setup_(std::move(setup)), controller_(controller), data_(setup_.model) {
   const RobotModel& m = *setup_.model;
   nv_ = m.nv();
+  matchActuatorsToController(setup_.actuators, controller_);
   const std::vector<std::string> joints = controller_.actuatedJoints();
-  if (joints.size() != setup_.actuators.size())
-    throw std::invalid_argument("controller drives " + std::to_string(joints.size()) + " joints but " +
-                                std::to_string(setup_.actuators.size()) + " actuators are given");
   int next_state = 2 * nv_;
   for (size_t i = 0; i < joints.size(); ++i) {
-    if (setup_.actuators[i].joint.empty()) setup_.actuators[i].joint = joints[i];
-    if (setup_.actuators[i].joint != joints[i])
-      throw std::invalid_argument("actuator " + std::to_string(i) + " is for joint '" + setup_.actuators[i].joint +
-                                  "', the controller expects '" + joints[i] + "'");
-    validate(setup_.actuators[i]);
     actuator_dof_.push_back(m.dofAddress(joints[i]));
     actuator_qpos_.push_back(m.qposAddress(joints[i]));
     actuator_state_.push_back(next_state);
@@ -168,7 +175,10 @@ Sensors RobotSystem::sensors(double t, const Eigen::VectorXd& y) {
 PlantSnapshot RobotSystem::snapshot(double t, const Eigen::VectorXd& y, const Command* held) { return evaluate(t, y, held); }
 
 double RobotSystem::lyapunov(double t, const Eigen::VectorXd& y, const Command* held) {
-  const PlantSnapshot p = evaluate(t, y, held);
+  return lyapunov(evaluate(t, y, held), held);
+}
+
+double RobotSystem::lyapunov(const PlantSnapshot& p, const Command* held) const {
   // The virtual energies belong to the state, not to a held sample: evaluate them now.
   const double virtual_energy = held ? controller_.evaluate(p.sensors).virtual_energy_j : p.command.virtual_energy_j;
   return p.kinetic_j + p.gravity_potential_j + virtual_energy + p.actuator_energy_j;

@@ -31,6 +31,11 @@ struct RobotSetup {
   double contact_switch_threshold_n = 1.0;
 };
 
+/// Pairs each actuator with the controller's joint of the same index (an empty joint name takes
+/// it), then validates it. Throws std::invalid_argument when the counts or names disagree, and
+/// ParameterError for an invalid actuator. Both engines call it.
+void matchActuatorsToController(std::vector<JointActuatorSpec>& actuators, const Controller& controller);
+
 /// Everything about one instant that a trace records.
 struct PlantSnapshot {
   Sensors sensors;
@@ -76,6 +81,8 @@ class RobotSystem {
   PlantSnapshot snapshot(double t, const Eigen::VectorXd& y, const Command* held);
   /// Chapter 5: V = 1/2 qd^T H qd + gravity potential + virtual energies + actuator energies.
   double lyapunov(double t, const Eigen::VectorXd& y, const Command* held);
+  /// The same from a snapshot already evaluated at that state (held: the command it was taken with).
+  double lyapunov(const PlantSnapshot& p, const Command* held) const;
   /// dV/dt along the flow: central difference of V along (1, dy/dt), step ~ 1e-6 s.
   double lyapunovRate(double t, const Eigen::VectorXd& y, const Command* held);
   /// Contact mode bits (which points are pressing), for the Jacobian cache.
