@@ -25,13 +25,13 @@ SimulationResult simulate(RobotSystem& sys, const Eigen::VectorXd& qpos0, const 
   TraceRecorder recorder(sys.setup(), sys.controller(), o.trace_points, o.extra_columns);
   const bool sampled = o.control == ControlMode::kSampled;
   Command held;
-  bool have_held = false;
+  const Command* const held_or_null = sampled ? &held : nullptr;  // continuous: evaluate inside the RHS
 
   CvodeIntegrator* integrator_ptr = nullptr;
   auto rhs = [&](double t, const Eigen::VectorXd& y, Eigen::VectorXd& ydot) -> int {
     std::string failure;
     try {
-      if (sys.derivatives(t, y, sampled ? &held : nullptr, ydot, &failure)) return 0;
+      if (sys.derivatives(t, y, held_or_null, ydot, &failure)) return 0;
     } catch (const std::exception& e) {
       failure = std::string(e.what()) + " at t = " + std::to_string(t) + " s";
     }
@@ -52,11 +52,15 @@ SimulationResult simulate(RobotSystem& sys, const Eigen::VectorXd& qpos0, const 
   const long ticks = std::lround(o.t_end_s / o.control_period_s);
   const long trace_every = std::max(1L, std::lround(o.trace_period_s / o.control_period_s));
   const long progress_every = std::max(1L, ticks / 100);
+  // A cached Jacobian is only reused within one contact set and one controller state.
+  const auto mode = [&](double t, const Eigen::VectorXd& state) {
+    return sys.contactMode(t, state) + 1024L * sys.controller().discreteState();
+  };
   auto restart = [&](double t) {
     y = sys.recentre(integrator.state());
-    integrator.restart(t, y, sys.contactMode(t, y) + 1024L * sys.controller().discreteState());
+    integrator.restart(t, y, mode(t, y));
   };
-  integrator.restart(0.0, y, sys.contactMode(0.0, y));
+  integrator.restart(0.0, y, mode(0.0, y));
 
   bool ok = true;
   for (long k = 0; k <= ticks && ok; ++k) {
@@ -65,19 +69,15 @@ SimulationResult simulate(RobotSystem& sys, const Eigen::VectorXd& qpos0, const 
     try {
       const Sensors s = sys.sensors(t_k, y_k);
       const bool changed = sys.controller().update(s);
-      if (sampled) {
-        held = sys.controller().evaluate(sys.sensors(t_k, y_k));
-        have_held = true;
-      }
+      if (sampled) held = sys.controller().evaluate(s);  // the sensors do not depend on the discrete state
       const bool jump = (sampled && !o.naive_sampling && k > 0) || (changed && !(sampled && o.naive_sampling));
       if (jump || sys.offsetLarge(y_k)) restart(t_k);
       if (k % trace_every == 0 || k == ticks) {
-        const PlantSnapshot p = sys.snapshot(t_k, integrator.state(), sampled ? &held : nullptr);
-        const Command* h = sampled ? &held : nullptr;
         const Eigen::VectorXd& y_now = integrator.state();
+        const PlantSnapshot p = sys.snapshot(t_k, y_now, held_or_null);
         const int ii = sys.integralIndex();
-        const double v = o.energy_audit ? sys.lyapunov(t_k, y_now, h) : std::nan("");
-        const double dv = o.energy_audit ? sys.lyapunovRate(t_k, y_now, h) : std::nan("");
+        const double v = o.energy_audit ? sys.lyapunov(p, held_or_null) : std::nan("");
+        const double dv = o.energy_audit ? sys.lyapunovRate(t_k, y_now, held_or_null) : std::nan("");
         recorder.record(t_k, sys.controller().discreteState(), p, v, dv, {y_now(ii), y_now(ii + 1), y_now(ii + 2)},
                         o.extra_values ? o.extra_values(p) : std::vector<double>{});
         if (o.stop_condition) result.stop_reason = o.stop_condition(p);
@@ -116,7 +116,6 @@ SimulationResult simulate(RobotSystem& sys, const Eigen::VectorXd& qpos0, const 
       if (r.t >= t_next) break;
     }
   }
-  (void)have_held;
   result.complete = ok;
   result.stats = integrator.stats();
   result.trace = recorder.take();
