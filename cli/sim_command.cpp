@@ -1,14 +1,13 @@
 #include "cli/sim_command.hpp"
 
-#include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <iostream>
 #include <optional>
 
 #include <unistd.h>
 
 #include "models/parameter_error.hpp"
+#include "reports/progress_bar.hpp"
 #include "reports/simulation_report.hpp"
 
 namespace vmc::cli {
@@ -49,25 +48,6 @@ GroundStep parseGroundStep(const std::string& text) {
   }
 }
 
-/// A progress bar on stderr with the simulated time and an ETA, only on a terminal.
-class SimProgress {
- public:
-  SimProgress(bool enabled, std::string label) : enabled_(enabled), label_(std::move(label)), start_(std::chrono::steady_clock::now()) {}
-  void operator()(double done) const {
-    if (!enabled_) return;
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    const double eta = done > 0 ? elapsed * (1.0 - done) / done : 0.0;
-    const int width = 30, filled = static_cast<int>(width * std::min(1.0, done));
-    std::fprintf(stderr, "\r%s [%s%s] %3.0f%%, ETA %.0f s ", label_.c_str(), std::string(filled, '#').c_str(),
-                 std::string(width - filled, ' ').c_str(), 100.0 * done, eta);
-    if (done >= 1.0) std::fprintf(stderr, "\n");
-  }
-
- private:
-  bool enabled_;
-  std::string label_;
-  std::chrono::steady_clock::time_point start_;
-};
 }  // namespace
 
 SimCommand::SimCommand(CLI::App& parent) {
@@ -125,18 +105,17 @@ int SimCommand::run() {
   }
   withOverrides(scenario.parameters(), options.overrides);  // validate names before any work
   const bool terminal = isatty(STDERR_FILENO) && !json_;
-  SimulationReportContext context{engine_, actuator_.empty() ? scenario.build(scenario.parameters()).default_actuator : actuator_,
-                                  control_.empty() ? "sampled" : control_};
 
   auto runOn = [&](SimulationEngine engine, const std::string& label) {
     ScenarioRunOptions o = options;
     o.engine = engine;
-    o.progress = SimProgress(terminal, "vmc sim " + scenario_ + " (" + label + ")");
+    const ProgressBar bar(terminal, "vmc sim " + scenario_ + " (" + label + ")");
+    o.progress = [bar](double done) { bar.update(done); };
     return runScenario(scenario, o);
   };
   const bool both = engine_ == "both";
   ScenarioRun run = runOn(engine_ == "mujoco" ? SimulationEngine::kMujoco : SimulationEngine::kCvode, both ? "cvode" : engine_);
-  context.engine = both ? "cvode" : engine_;
+  const SimulationReportContext context{both ? "cvode" : engine_, run.actuator, run.control};
   nlohmann::json j = simulationJson(run, context);
   std::optional<ScenarioRun> second;
   if (both) {

@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "models/parameter_error.hpp"
+#include "reports/progress_bar.hpp"
 #include "sweeps/analyze_job.hpp"
 #include "sweeps/parallel_executor.hpp"
 
@@ -100,24 +101,6 @@ std::map<long, std::string> readJournals(const std::string& out_csv, size_t fiel
   return rows;
 }
 
-class Progress {
- public:
-  Progress(bool enabled, long total) : enabled_(enabled), total_(total), start_(std::chrono::steady_clock::now()) {}
-  void update(long done) {
-    if (!enabled_) return;
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    const double eta = done > 0 ? elapsed * (total_ - done) / done : 0.0;
-    const int width = 30, filled = total_ ? static_cast<int>(width * done / total_) : width;
-    std::fprintf(stderr, "\r[%s%s] %ld/%ld points, ETA %.0f s ", std::string(filled, '#').c_str(),
-                 std::string(width - filled, ' ').c_str(), done, total_, eta);
-    if (done == total_) std::fprintf(stderr, "\n");
-  }
-
- private:
-  bool enabled_;
-  long total_;
-  std::chrono::steady_clock::time_point start_;
-};
 
 }  // namespace
 
@@ -146,14 +129,16 @@ SweepSummary runSweep(const SweepSpec& spec, const SweepOptions& options, const 
   if (!out) throw std::runtime_error("cannot write " + journal.string());
   std::mutex write_lock;
   std::atomic<long> completed{0};
-  Progress progress(options.progress && group.rank() == 0, static_cast<long>(todo.size()));
+  const ProgressBar progress(options.progress && group.rank() == 0, "vmc sweep");
+  const long total = static_cast<long>(todo.size());
   try {
     runParallel(todo.size(), options.threads, [&](size_t k) {
       const std::string line = row(spec, todo[k], points[todo[k]]) + "\n";
       std::lock_guard<std::mutex> lock(write_lock);
       std::fwrite(line.data(), 1, line.size(), out);
       std::fflush(out);  // in the kernel's hands from here: survives SIGKILL of this process
-      progress.update(++completed);
+      const long done_now = ++completed;
+      progress.update(static_cast<double>(done_now) / total, std::to_string(done_now) + "/" + std::to_string(total) + " points");
     });
   } catch (...) {
     std::fclose(out);

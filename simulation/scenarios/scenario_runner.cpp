@@ -23,6 +23,8 @@ ScenarioRun runScenario(const Scenario& scenario, const ScenarioRunOptions& o) {
 
   ScenarioRun run;
   run.scenario = scenario.name();
+  run.actuator = actuator;
+  run.control = setup.options.control == ControlMode::kContinuous ? "continuous" : "sampled";
   if (o.engine == SimulationEngine::kMujoco) {
     run.sim = simulateMujoco(setup.robot, *setup.controller, setup.qpos0, setup.qvel0, setup.options);
   } else {

@@ -25,6 +25,8 @@ struct ScenarioRunOptions {
 
 struct ScenarioRun {
   std::string scenario;
+  std::string actuator;  ///< the actuator every joint had (the option, or the scenario's default)
+  std::string control;   ///< "sampled" or "continuous", as run
   SimulationResult sim;
   ScenarioEvaluation evaluation;
   bool pass = false;  ///< the run completed and every criterion passed
