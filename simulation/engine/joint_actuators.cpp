@@ -43,10 +43,17 @@ ActuatorModel JointActuatorSpec::linearModel() const {
   return idealTorqueSource();
 }
 
+namespace {
+/// A limit is a number > 0; +infinity means no limit.
+void requireLimit(const std::string& field, double value, const std::string& unit) {
+  if (!(value > 0.0)) throw ParameterError(field, value, "must be > 0 (" + unit + "; infinity: no limit)");
+}
+}  // namespace
+
 void validate(const JointActuatorSpec& s) {
   const std::string f = "actuator." + s.joint + ".";
-  requirePositive(f + "torque_limit", s.torque_limit_n_m == std::numeric_limits<double>::infinity() ? 1.0 : s.torque_limit_n_m, "N m");
-  requirePositive(f + "velocity_limit", s.velocity_limit_rad_s == std::numeric_limits<double>::infinity() ? 1.0 : s.velocity_limit_rad_s, "rad/s");
+  requireLimit(f + "torque_limit", s.torque_limit_n_m, "N m");
+  requireLimit(f + "velocity_limit", s.velocity_limit_rad_s, "rad/s");
   if (s.kind == ActuatorKind::kSea) s.linearModel();  // validates k_s, w_n, zeta_n, M_m and K_p > -1
   if (s.kind == ActuatorKind::kBandlimited) requirePositive(f + "bandwidth", s.bandwidth_rad_s, "rad/s");
 }
