@@ -31,7 +31,7 @@ int AnalyzeCommand::run() {
   if (!out_dir_.empty()) {
     OutputDirectory out(out_dir_);
     std::ofstream(out.file("analysis.json")) << json.dump(2) << "\n";
-    writeAnalysisPlots(out, problem, report);
+    writeAnalysisPlots(out, problem, report, config.relevantValues());
     out.commit();
     std::cerr << "vmc analyze: wrote results and plots to " << out.target().string() << "\n";
   }

@@ -2,18 +2,29 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "analysis/lti/frequency_response.hpp"
 #include "analysis/lti/time_response.hpp"
 #include "analysis/realisability/closed_loop.hpp"
 #include "analysis/realisability/linear_vmc_system.hpp"
 #include "plots/plot_writer.hpp"
+#include "plots/quantity_labels.hpp"
 
 namespace vmc {
 
 namespace {
 
+constexpr double kPi = 3.14159265358979323846;
+
 double db(double magnitude) { return 20.0 * std::log10(magnitude); }
+
+std::string number(double v, int precision = 6) {
+  std::ostringstream s;
+  s.precision(precision);
+  s << v;
+  return s.str();
+}
 
 /// Unwrapped phase (deg) of one entry along the grid.
 std::vector<double> phaseDeg(const std::vector<double>& w, const std::vector<Complex>& values) {
@@ -30,7 +41,19 @@ std::vector<double> plotGrid(const LinearVmcProblem& p) {
   return searchGrid(range, roots, 600);
 }
 
-void writeFrequencyTable(const OutputDirectory& out, const LinearVmcProblem& p) {
+struct Range {
+  double lo = HUGE_VAL, hi = -HUGE_VAL;
+  void add(double v) {
+    if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+  }
+};
+
+/// What the figures need to know about the tabulated data to place ranges and marks.
+struct FrequencyExtents {
+  Range cl_phase_deg, cla_phase_deg;
+};
+
+FrequencyExtents writeFrequencyTable(const OutputDirectory& out, const LinearVmcProblem& p) {
   const std::vector<double> w = plotGrid(p);
   std::vector<Complex> g, z, vm, vma, cl, cla;
   std::vector<Row> rows;
@@ -41,37 +64,54 @@ void writeFrequencyTable(const OutputDirectory& out, const LinearVmcProblem& p) 
     vma.push_back(r.VM_actual(0, 0)), cl.push_back(r.CL(0, 0)), cla.push_back(r.CL_actual(0, 0));
     const Eigen::MatrixXcd y = portAdmittance(p, s), h = y + y.adjoint();
     const double lambda = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd>(h, Eigen::EigenvaluesOnly).eigenvalues()(0);
+    const double t = maxSingularValue(loopTransfer(p, s)), inv_e = 1.0 / maxSingularValue(multiplicativeError(p, s));
     rows.push_back({wi, db(std::abs(r.G(0, 0))), 0.0, db(std::abs(r.Z(0, 0))), 0.0,
                     db(maxSingularValue(r.VM)), db(minSingularValue(r.VM)), 0.0,
                     db(maxSingularValue(r.VM_actual)), db(minSingularValue(r.VM_actual)), 0.0,
                     db(maxSingularValue(r.CL)), db(minSingularValue(r.CL)), 0.0,
                     db(maxSingularValue(r.CL_actual)), db(minSingularValue(r.CL_actual)), 0.0,
-                    maxSingularValue(loopTransfer(p, s)), 1.0 / maxSingularValue(multiplicativeError(p, s)),
-                    lambda, lambda / (2.0 * maxSingularValue(y))});
+                    t, inv_e, lambda, lambda / (2.0 * maxSingularValue(y)), db(t), db(inv_e)});
   }
   const std::vector<std::vector<double>> phases = {phaseDeg(w, g), phaseDeg(w, z), phaseDeg(w, vm),
                                                    phaseDeg(w, vma), phaseDeg(w, cl), phaseDeg(w, cla)};
   const int phase_columns[] = {2, 4, 7, 10, 13, 16};
-  for (size_t k = 0; k < rows.size(); ++k)
+  FrequencyExtents e;
+  for (size_t k = 0; k < rows.size(); ++k) {
     for (int i = 0; i < 6; ++i) rows[k][phase_columns[i]] = phases[i][k];
+    e.cl_phase_deg.add(phases[4][k]), e.cla_phase_deg.add(phases[5][k]);
+  }
   writeCsv(out, "frequency.csv",
            {"w_rad_s", "G_db", "G_deg", "Z_db", "Z_deg", "VM_smax_db", "VM_smin_db", "VM11_deg", "VMa_smax_db",
             "VMa_smin_db", "VMa11_deg", "CL_smax_db", "CL_smin_db", "CL11_deg", "CLa_smax_db", "CLa_smin_db",
-            "CLa11_deg", "T_smax", "inv_E_smax", "herm_min_eig", "herm_min_eig_normalized"},
+            "CLa11_deg", "T_smax", "inv_E_smax", "herm_min_eig", "herm_min_eig_normalized", "T_smax_db", "inv_E_smax_db"},
            rows);
+  return e;
 }
 
-double impulseHorizon(const std::vector<Complex>& poles) {
+/// 5/|Re p| of the slowest pole of CL or CL′: its envelope has decayed to e⁻⁵ (0.7 %) by then, so
+/// the slowest mode of either system is seen to its end (an unstable one has grown e⁵-fold).
+double impulseHorizon(const RealisabilityReport& r) {
   double slowest = HUGE_VAL;
-  for (const Complex& pole : poles)
-    if (pole.real() < 0.0) slowest = std::min(slowest, -pole.real());
-  return std::isfinite(slowest) ? std::min(8.0 / slowest, 1e3) : 10.0;
+  for (const auto* poles : {&r.cl_poles, &r.cl_actual_poles})
+    for (const Complex& pole : *poles)
+      if (std::abs(pole.real()) > 1e-9) slowest = std::min(slowest, std::abs(pole.real()));
+  return std::isfinite(slowest) ? std::min(5.0 / slowest, 1e3) : 10.0;
+}
+
+/// Enough samples to draw the fastest oscillation over the horizon (40 per period), at least 1001.
+int impulseSamples(const RealisabilityReport& r, double t_end_s) {
+  double fastest = 0.0;
+  for (const auto* poles : {&r.cl_poles, &r.cl_actual_poles})
+    for (const Complex& pole : *poles) fastest = std::max(fastest, std::abs(pole.imag()));
+  const double periods = t_end_s * fastest / (2.0 * kPi);
+  return static_cast<int>(std::clamp(40.0 * periods, 1001.0, 20001.0));
 }
 
 void writeImpulseTable(const OutputDirectory& out, const LinearVmcProblem& p, const RealisabilityReport& r) {
-  const double t_end = impulseHorizon(r.cl_poles);
-  const TimeResponse cl = impulseResponse(desiredClosedLoopSystem(p), t_end, 1001);
-  const TimeResponse cla = impulseResponse(actualClosedLoopSystem(p), t_end, 1001);
+  const double t_end = impulseHorizon(r);
+  const int samples = impulseSamples(r, t_end);
+  const TimeResponse cl = impulseResponse(desiredClosedLoopSystem(p), t_end, samples);
+  const TimeResponse cla = impulseResponse(actualClosedLoopSystem(p), t_end, samples);
   std::vector<Row> rows;
   for (size_t k = 0; k < cl.t_s.size(); ++k) rows.push_back({cl.t_s[k], cl.y[k](0, 0), cla.y[k](0, 0)});
   writeCsv(out, "impulse.csv", {"t_s", "CL11_m_per_Ns", "CLa11_m_per_Ns"}, rows);
@@ -87,80 +127,254 @@ Series line(const std::string& csv, int x, int y, const std::string& title, cons
   return {csv, x, y, title, style, "", 0};
 }
 
-std::vector<Figure> analysisFigures(bool siso, const RealisabilityReport& r) {
-  const std::string f = "frequency.csv", w = "w (rad/s)";
+const std::string kDesired = "lc rgb '#0060ad'", kActual = "lc rgb '#dd181f'";
+
+/// A phase axis padded beyond [−180°, 0°] and the data, with both passivity boundaries drawn over
+/// the curves: the question "does the phase leave [−180°, 0°]?" must stay visible at the frame.
+std::string phaseBoundaries(const Range& data) {
+  const double lo = std::min(data.lo, -180.0), hi = std::max(data.hi, 0.0), pad = 0.08 * (hi - lo);
+  std::ostringstream g;
+  g << "set yrange [" << number(lo - pad) << ":" << number(hi + pad) << "]\nset ytics 45\n"
+    << "set arrow from graph 0, first -180 to graph 1, first -180 nohead front lw 1.5 dt 2 lc rgb '#808080'\n"
+    << "set arrow from graph 0, first 0 to graph 1, first 0 nohead front lw 1.5 dt 2 lc rgb '#808080'\n"
+    << "set label '−180°' at graph 1, first -180 offset 0.5,0 left front tc rgb '#606060'\n"
+    << "set label '0°' at graph 1, first 0 offset 0.5,0 left front tc rgb '#606060'\n";
+  return g.str();
+}
+
+/// A vertical line at the worst frequency of the small-gain test between the two curves there,
+/// labelled with the margin in linear and dB.
+std::string smallGainMark(const LinearVmcProblem& p, const SmallGainResult& sg) {
+  if (!std::isfinite(sg.margin) || !(sg.worst_w_rad_s > 0.0)) return "";
+  const double w = sg.worst_w_rad_s, t = db(loopGain(p, w)), e = db(inverseErrorGain(p, w));
+  if (!std::isfinite(t) || !std::isfinite(e)) return "";
+  std::ostringstream g;
+  g << "set arrow from " << number(w) << ", graph 0 to " << number(w) << ", graph 1 nohead back dt 3 lc rgb '#00a040'\n";
+  g << "set arrow from " << number(w) << ", first " << number(t) << " to " << number(w) << ", first " << number(e)
+    << " heads size screen 0.01,90 front lw 2 lc rgb '#00a040'\n"
+    << "set label " << '"' << "margin " << number(sg.margin, 4) << " (" << number(db(sg.margin), 3) << " dB) at ω = "
+    << number(w, 4) << " rad/s" << '"' << " at graph 0.03, graph 0.08 left front tc rgb '#00a040'\n";
+  return g.str();
+}
+
+/// The pole-zero plane with the imaginary axis inside the frame: 8 % of the span either side of
+/// the roots and of Re = 0.
+std::string poleZeroRange(const RealisabilityReport& r) {
+  Range re, im;
+  re.add(0.0), im.add(0.0);
+  for (const auto* v : {&r.cl_poles, &r.cl_actual_poles, &r.cl_zeros, &r.cl_actual_zeros})
+    for (const Complex& c : *v) re.add(c.real()), im.add(c.imag());
+  const double dx = std::max(re.hi - re.lo, 1e-6), dy = std::max(im.hi - im.lo, 1e-6);
+  std::ostringstream g;
+  g << "set xrange [" << number(re.lo - 0.08 * dx) << ":" << number(re.hi + 0.08 * dx) << "]\n"
+    << "set yrange [" << number(im.lo - 0.08 * dy) << ":" << number(im.hi + 0.08 * dy) << "]\n"
+    << "set arrow from 0, graph 0 to 0, graph 1 nohead back lw 1 dt 2 lc rgb '#606060'\nset xzeroaxis\n";
+  return g.str();
+}
+
+struct AnalysisFigures {
+  Figure actuator, vm, cl, small_gain, passivity, impulse, pole_zero;
+};
+
+AnalysisFigures analysisFigures(const LinearVmcProblem& p, const RealisabilityReport& r, const FrequencyExtents& e) {
+  const bool siso = p.joints() == 1;
+  const std::string f = "frequency.csv", w = "ω (rad/s)";
   const std::string mag = siso ? "magnitude (dB)" : "singular values (dB)";
-  Figure actuator{"actuator_bode",
-                  {{"Actuator G(s) (desired to actual torque) and Z(s) (output impedance), eqs 6.2-6.3", w, "magnitude (dB)", true, false,
-                    {line(f, 1, 2, "|G|"), line(f, 1, 4, "|Z| (dB re 1 N/m)")}, ""},
-                   {"", w, "phase (deg)", true, false, {line(f, 1, 3, "phase G"), line(f, 1, 5, "phase Z")}, ""}}};
-  Panel vm_mag{"Virtual model VM against realised VM' = G VM - Z (7.4)", w, mag, true, false,
-               {line(f, 1, 6, siso ? "|VM|" : "smax VM"), line(f, 1, 9, siso ? "|VM'|" : "smax VM'", "lines lw 2 dt 2")}, ""};
-  Panel cl_mag{"Closed loop CL (7.5) against CL' (7.6)", w, mag, true, false,
-               {line(f, 1, 12, siso ? "|CL|" : "smax CL"), line(f, 1, 15, siso ? "|CL'|" : "smax CL'", "lines lw 2 dt 2")}, ""};
+  AnalysisFigures a;
+  a.actuator = {"actuator_bode",
+                {{"Actuator G(s) (desired to actual torque) and Z(s) (output impedance), eqs 6.2–6.3", w, "magnitude (dB)",
+                  true, false, {line(f, 1, 2, "|G|", "lines lw 2 " + kDesired), line(f, 1, 4, "|Z| (dB re 1 N/m)", "lines lw 2 " + kActual)}, ""},
+                 {"", w, "phase (°)", true, false,
+                  {line(f, 1, 3, "phase G", "lines lw 2 " + kDesired), line(f, 1, 5, "phase Z", "lines lw 2 " + kActual)}, "set ytics 45"}}};
+  Panel vm_mag{"Virtual model VM against realised VM′ = G VM − Z (7.4)", w, mag, true, false,
+               {line(f, 1, 6, siso ? "|VM|" : "σ_max VM", "lines lw 2 " + kDesired),
+                line(f, 1, 9, siso ? "|VM′|" : "σ_max VM′", "lines lw 2 dt 2 " + kActual)}, ""};
+  Panel cl_mag{"Closed loop CL (7.5) against CL′ (7.6)", w, mag, true, false,
+               {line(f, 1, 12, siso ? "|CL|" : "σ_max CL", "lines lw 2 " + kDesired),
+                line(f, 1, 15, siso ? "|CL′|" : "σ_max CL′", "lines lw 2 dt 2 " + kActual)}, ""};
   if (!siso) {
-    vm_mag.series.push_back(line(f, 1, 7, "smin VM"));
-    vm_mag.series.push_back(line(f, 1, 10, "smin VM'", "lines lw 2 dt 2"));
-    cl_mag.series.push_back(line(f, 1, 13, "smin CL"));
-    cl_mag.series.push_back(line(f, 1, 16, "smin CL'", "lines lw 2 dt 2"));
+    vm_mag.series.push_back(line(f, 1, 7, "σ_min VM", "lines lw 1 " + kDesired));
+    vm_mag.series.push_back(line(f, 1, 10, "σ_min VM′", "lines lw 1 dt 2 " + kActual));
+    cl_mag.series.push_back(line(f, 1, 13, "σ_min CL", "lines lw 1 " + kDesired));
+    cl_mag.series.push_back(line(f, 1, 16, "σ_min CL′", "lines lw 1 dt 2 " + kActual));
   }
-  const std::string phase_label = siso ? "phase (deg)" : "phase of entry (1,1) (deg)";
-  Figure vm{"virtual_model_bode",
-            {vm_mag, {"", w, phase_label, true, false, {line(f, 1, 8, "VM"), line(f, 1, 11, "VM'", "lines lw 2 dt 2")}, ""}}};
-  Figure cl{"closed_loop_bode",
-            {cl_mag, {"", w, phase_label, true, false, {line(f, 1, 14, "CL"), line(f, 1, 17, "CL'", "lines lw 2 dt 2")}, ""}}};
-  Figure small_gain{"small_gain",
-                    {{"Small-gain test (7.3): stable if smax[T] < 1/smax[E] at every w", w, "gain", true, true,
-                      {line(f, 1, 18, "smax[T]"), line(f, 1, 19, "1/smax[E]")}, ""}}};
-  Panel phase{"Passivity (corrected 7.8): CL' passive iff -180 <= phase CL' <= 0 deg", w, "phase CL' (deg)", true, false,
-              {line(f, 1, 17, "phase CL'")},
-              "set arrow from graph 0, first -180 to graph 1, first -180 nohead dt 3 lc rgb 'red'\n"
-              "set arrow from graph 0, first 0 to graph 1, first 0 nohead dt 3 lc rgb 'red'"};
-  Panel herm{"Hermitian part of Y = jw CL': lambda_min / (2 smax Y) (>= 0: passive)", w, "normalized lambda_min", true, false,
-             {line(f, 1, 21, "lambda_min(Y + Y^H) / (2 smax Y)")},
-             "set arrow from graph 0, first 0 to graph 1, first 0 nohead dt 3 lc rgb 'red'"};
-  Figure passivity{"passivity_phase", siso ? std::vector<Panel>{phase, herm} : std::vector<Panel>{herm}};
-  Figure impulse{"impulse",
-                 {{"Impulse responses of CL and CL' (entry 1,1)", "t (s)", "position per impulse (m/(N s))", false, false,
-                   {line("impulse.csv", 1, 2, "CL"), line("impulse.csv", 1, 3, "CL'", "lines lw 2 dt 2")}, ""}}};
-  Panel pz{"Poles (x) and zeros (o) of CL and CL'", "Re (rad/s)", "Im (rad/s)", false, false, {},
-           "set xzeroaxis\nset yzeroaxis\nset xrange [*:0<*]\nset offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05"};
+  const std::string phase_label = siso ? "phase (°)" : "phase of entry (1,1) (°)";
+  a.vm = {"virtual_model_bode",
+          {vm_mag, {"", w, phase_label, true, false,
+                    {line(f, 1, 8, "VM", "lines lw 2 " + kDesired), line(f, 1, 11, "VM′", "lines lw 2 dt 2 " + kActual)}, "set ytics 45"}}};
+  Range cl_phases = e.cl_phase_deg;
+  cl_phases.add(e.cla_phase_deg.lo), cl_phases.add(e.cla_phase_deg.hi);
+  a.cl = {"closed_loop_bode",
+          {cl_mag, {"", w, phase_label, true, false,
+                    {line(f, 1, 14, "CL", "lines lw 2 " + kDesired), line(f, 1, 17, "CL′", "lines lw 2 dt 2 " + kActual)},
+                    phaseBoundaries(cl_phases)}}};
+  a.small_gain = {"small_gain",
+                  {{"Small-gain test (7.3): stable if σ_max[T] < 1/σ_max[E] at every ω", w, "gain (dB)", true, false,
+                    {line(f, 1, 22, "σ_max[T]", "lines lw 2 " + kDesired), line(f, 1, 23, "1/σ_max[E]", "lines lw 2 " + kActual)},
+                    smallGainMark(p, r.small_gain)}}};
+  Panel phase{"Passivity (corrected 7.8): CL′ passive iff −180° ≤ phase CL′ ≤ 0°", w, "phase CL′ (°)", true, false,
+              {line(f, 1, 17, "phase CL′", "lines lw 2 " + kActual)}, phaseBoundaries(e.cla_phase_deg)};
+  Panel herm{"Hermitian part of Y = jω CL′: λ_min / (2 σ_max Y) (≥ 0: passive)", w, "normalized λ_min", true, false,
+             {line(f, 1, 21, "λ_min(Y + Yᴴ) / (2 σ_max Y)", "lines lw 2 " + kActual)},
+             "set offsets 0, 0, graph 0.05, graph 0.05\n"
+             "set arrow from graph 0, first 0 to graph 1, first 0 nohead front lw 1.5 dt 2 lc rgb '#808080'"};
+  a.passivity = {"passivity_phase", siso ? std::vector<Panel>{phase, herm} : std::vector<Panel>{herm}};
+  a.impulse = {"impulse",
+               {{"Impulse responses of CL and CL′ (entry 1,1), over 5/|Re p| of the slowest pole", "t (s)",
+                 "position per impulse (m/(N s))", false, false,
+                 {line("impulse.csv", 1, 2, "CL", "lines lw 2 " + kDesired),
+                  line("impulse.csv", 1, 3, "CL′", "lines lw 2 dt 2 " + kActual)}, ""}}};
+  Panel pz{"Poles (×) and zeros (○) of CL (blue) and CL′ (red)", "Re (rad/s)", "Im (rad/s)", false, false, {},
+           poleZeroRange(r), "below horizontal"};
+  // CL's marks are drawn larger, so a pole of CL′ on top of one of CL leaves both visible.
   const std::pair<const std::vector<Complex>*, Series> roots[] = {
-      {&r.cl_poles, line("poles_cl.csv", 1, 2, "poles CL", "points pt 2 ps 2 lw 2")},
-      {&r.cl_actual_poles, line("poles_cl_actual.csv", 1, 2, "poles CL'", "points pt 2 ps 2 lw 2 lc rgb 'red'")},
-      {&r.cl_zeros, line("zeros_cl.csv", 1, 2, "zeros CL", "points pt 6 ps 2 lw 2")},
-      {&r.cl_actual_zeros, line("zeros_cl_actual.csv", 1, 2, "zeros CL'", "points pt 6 ps 2 lw 2 lc rgb 'red'")}};
+      {&r.cl_poles, line("poles_cl.csv", 1, 2, "poles CL", "points pt 2 ps 2.6 lw 2 " + kDesired)},
+      {&r.cl_zeros, line("zeros_cl.csv", 1, 2, "zeros CL", "points pt 6 ps 2.6 lw 2 " + kDesired)},
+      {&r.cl_actual_poles, line("poles_cl_actual.csv", 1, 2, "poles CL′", "points pt 2 ps 1.6 lw 2 " + kActual)},
+      {&r.cl_actual_zeros, line("zeros_cl_actual.csv", 1, 2, "zeros CL′", "points pt 6 ps 1.6 lw 2 " + kActual)}};
   for (const auto& [values, series] : roots)
     if (!values->empty()) pz.series.push_back(series);
-  return {actuator, vm, cl, small_gain, passivity, impulse, {"pole_zero", {pz}}};
+  a.pole_zero = {"pole_zero", {pz}};
+  return a;
+}
+
+/// Figures 8-1 to 8-3 as the thesis prints them: one composite per ω_v of the Bode diagrams of VM
+/// and CL, the small-gain test, the passivity phase, the impulse responses and the pole-zero plane.
+Figure compositeFigure(const AnalysisFigures& a, const std::map<std::string, double>& parameters) {
+  std::vector<Panel> panels = {a.vm.panels[0], a.vm.panels[1], a.cl.panels[0], a.cl.panels[1],
+                               a.small_gain.panels[0], a.passivity.panels[0], a.impulse.panels[0], a.pole_zero.panels[0]};
+  const std::string short_titles[] = {"VM and VM′: magnitude", "VM and VM′: phase", "CL and CL′: magnitude",
+                                      "CL and CL′: phase", "small gain: σ_max[T] against 1/σ_max[E]",
+                                      a.passivity.panels.size() > 1 ? "passivity: phase CL′" : "passivity: λ_min",
+                                      "impulse responses", "poles (×) and zeros (○): CL blue, CL′ red"};
+  for (size_t i = 0; i < panels.size(); ++i) panels[i].title = short_titles[i];
+  panels[7].key = "off";  // the title says which marks and colours are which
+  std::string caption = "Simple SISO example";
+  const auto wv = parameters.find("wv");
+  if (wv != parameters.end()) caption += " with ω_v = " + number(wv->second, 4) + " rad/s";
+  Figure f{"composite", panels};
+  f.columns = 2;
+  f.title = caption + " (the layout of Figures 8-1 to 8-3)";
+  f.height_px = 4 * 300 + 60;
+  return f;
 }
 
 }  // namespace
 
-void writeAnalysisPlots(const OutputDirectory& out, const LinearVmcProblem& p, const RealisabilityReport& r) {
-  writeFrequencyTable(out, p);
+void writeAnalysisPlots(const OutputDirectory& out, const LinearVmcProblem& p, const RealisabilityReport& r,
+                        const std::map<std::string, double>& parameters) {
+  const FrequencyExtents extents = writeFrequencyTable(out, p);
   writeImpulseTable(out, p, r);
   writeRoots(out, "poles_cl.csv", r.cl_poles);
   writeRoots(out, "poles_cl_actual.csv", r.cl_actual_poles);
   writeRoots(out, "zeros_cl.csv", r.cl_zeros);
   writeRoots(out, "zeros_cl_actual.csv", r.cl_actual_zeros);
-  renderFigures(out, analysisFigures(p.joints() == 1, r));
+  const AnalysisFigures a = analysisFigures(p, r, extents);
+  std::vector<Figure> figures = {a.actuator, a.vm, a.cl, a.small_gain, a.passivity, a.impulse, a.pole_zero};
+  if (p.joints() == 1) figures.push_back(compositeFigure(a, parameters));
+  renderFigures(out, figures);
 }
+
+// ---- root locus (Figure 8-4) ----
+
+namespace {
+
+/// Where each branch crosses Re = 0 near a crossing parameter: (parameter, Im) by linear
+/// interpolation between the two locus points either side of it.
+std::vector<std::pair<double, double>> crossingPoints(const Locus& locus) {
+  std::vector<std::pair<double, double>> points;
+  for (const auto& branch : locus.branches)
+    for (size_t i = 1; i < branch.size(); ++i) {
+      const double a = branch[i - 1].pole.real(), b = branch[i].pole.real();
+      if ((a < 0.0) == (b < 0.0) || a == b) continue;
+      const double u = a / (a - b);
+      points.push_back({branch[i - 1].parameter + u * (branch[i].parameter - branch[i - 1].parameter),
+                        branch[i - 1].pole.imag() + u * (branch[i].pole.imag() - branch[i - 1].pole.imag())});
+    }
+  return points;
+}
+
+/// Arrow heads at a third and two thirds of each branch's length, pointing the way the parameter
+/// moves; branches that hardly move get none.
+std::string directionArrows(const Locus& locus, double plane_span) {
+  std::ostringstream g;
+  for (const auto& branch : locus.branches) {
+    std::vector<double> s(1, 0.0);
+    for (size_t i = 1; i < branch.size(); ++i) s.push_back(s.back() + std::abs(branch[i].pole - branch[i - 1].pole));
+    if (branch.size() < 3 || s.back() < 0.02 * plane_span) continue;
+    for (double at : {1.0 / 3.0, 2.0 / 3.0}) {
+      const size_t i = std::min<size_t>(branch.size() - 1, std::lower_bound(s.begin(), s.end(), at * s.back()) - s.begin());
+      const size_t j = i == 0 ? 1 : i;
+      const Complex from = branch[j - 1].pole, to = branch[j].pole;
+      if (std::abs(to - from) == 0.0) continue;
+      g << "set arrow from " << number(from.real()) << "," << number(from.imag()) << " to " << number(to.real()) << ","
+        << number(to.imag()) << " head filled size screen 0.012,25 fixed front lw 1.5 lc rgb '#303030'\n";
+    }
+  }
+  return g.str();
+}
+
+}  // namespace
 
 void writeLocusPlots(const OutputDirectory& out, const Locus& locus, const std::string& param) {
   std::vector<Row> rows;
+  Range re, im;
   for (size_t b = 0; b < locus.branches.size(); ++b)
-    for (const LocusPoint& pt : locus.branches[b])
+    for (const LocusPoint& pt : locus.branches[b]) {
       rows.push_back({static_cast<double>(b), pt.parameter, pt.pole.real(), pt.pole.imag()});
+      re.add(pt.pole.real()), im.add(pt.pole.imag());
+    }
   writeCsv(out, "locus.csv", {"branch", param, "re_rad_s", "im_rad_s"}, rows);
   std::vector<Row> crossings;
   for (double c : locus.rhp_crossings) crossings.push_back({c});
   writeCsv(out, "rhp_crossings.csv", {param}, crossings);
-  Panel plane{"Locus of the poles of CL' as " + param + " moves (colour: " + param + ")", "Re (rad/s)", "Im (rad/s)",
-              false, false, {{"locus.csv", 3, 4, "poles", "points pt 7 ps 0.4 palette", "", 2}},
-              "set xzeroaxis\nset yzeroaxis\nset cblabel '" + param + "'"};
-  Panel real{"Real parts of the poles against " + param, param, "Re (rad/s)", false, false,
-             {{"locus.csv", 2, 3, "Re(pole)", "points pt 7 ps 0.3", "", 0}}, "set xzeroaxis"};
+  std::vector<Row> starts, ends, marks;
+  for (const auto& branch : locus.branches) {
+    if (branch.empty()) continue;
+    starts.push_back({branch.front().pole.real(), branch.front().pole.imag(), branch.front().parameter});
+    ends.push_back({branch.back().pole.real(), branch.back().pole.imag(), branch.back().parameter});
+  }
+  for (const auto& [at, imag] : crossingPoints(locus)) marks.push_back({0.0, imag, at});
+  writeCsv(out, "locus_starts.csv", {"re_rad_s", "im_rad_s", param}, starts);
+  writeCsv(out, "locus_ends.csv", {"re_rad_s", "im_rad_s", param}, ends);
+  writeCsv(out, "locus_crossings.csv", {"re_rad_s", "im_rad_s", param}, marks);
+
+  const QuantityLabel q = quantityLabel(param);
+  const std::string p_label = axisLabel(q), unit = q.unit.empty() ? "" : " " + q.unit;
+  const double from = locus.parameters.empty() ? 0.0 : locus.parameters.front();
+  const double to = locus.parameters.empty() ? 0.0 : locus.parameters.back();
+  // The same rule as the stepping (analysis/loci/parameter_locus.hpp): log when positive over a decade.
+  const bool log_param = from > 0.0 && to > 0.0 && std::max(from, to) / std::min(from, to) > 10.0;
+  std::ostringstream plane_extra, real_extra;
+  plane_extra << "set cblabel " << '"' << p_label << '"' << "\n" << (log_param ? "set logscale cb\n" : "")
+              << "set xzeroaxis\nset arrow from 0, graph 0 to 0, graph 1 nohead back lw 1 dt 2 lc rgb '#606060'\n"
+              << "set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\n"
+              << directionArrows(locus, std::max(re.hi - re.lo, im.hi - im.lo));
+  for (const auto& [at, imag] : crossingPoints(locus)) {
+    if (imag < 0.0) continue;
+    // Labelled with the bisected crossing (to 1e-12), not the interpolated one between locus points.
+    double exact = at;
+    for (double c : locus.rhp_crossings)
+      if (std::abs(c - at) < std::abs(exact - at) || exact == at) exact = c;
+    plane_extra << "set label " << '"' << "  crosses at " << q.symbol << " = " << number(exact, 6) << unit << '"' << " at 0,"
+                << number(imag) << " left offset 1,-0.8 front tc rgb '#dd181f'\n";
+  }
+  real_extra << "set xzeroaxis lw 1.5\n";
+  for (double c : locus.rhp_crossings)
+    real_extra << "set arrow from " << number(c) << ", graph 0 to " << number(c) << ", graph 1 nohead front dt 2 lc rgb '#dd181f'\n"
+               << "set label " << '"' << q.symbol << " = " << number(c, 6) << unit << '"' << " at " << number(c)
+               << ", graph 0.92 offset 0.5,0 left front tc rgb '#dd181f'\n";
+  Panel plane{"Locus of the poles of CL′ as " + q.symbol + " goes from " + number(from, 4) + " to " + number(to, 4) + unit +
+                  " (colour: " + q.symbol + ")",
+              "Re (rad/s)", "Im (rad/s)", false, false,
+              {{"locus.csv", 3, 4, "poles", "points pt 7 ps 0.4 palette", "", 2},
+               {"locus_starts.csv", 1, 2, "start (" + q.symbol + " = " + number(from, 4) + unit + ")", "points pt 2 ps 2.2 lw 2 lc rgb 'black'", "", 0},
+               {"locus_ends.csv", 1, 2, "end (" + q.symbol + " = " + number(to, 4) + unit + ")", "points pt 4 ps 2 lw 2 lc rgb 'black'", "", 0}},
+              plane_extra.str(), "below horizontal"};  // the colour bar takes the right margin
+  if (!marks.empty())
+    plane.series.push_back({"locus_crossings.csv", 1, 2, "crossing into the right half plane", "points pt 12 ps 2.6 lw 2 lc rgb '#dd181f'", "", 0});
+  Panel real{"Real parts of the poles against " + q.symbol, p_label, "Re (rad/s)", log_param, false,
+             {{"locus.csv", 2, 3, "Re(pole)", "points pt 7 ps 0.3 lc rgb '#0060ad'", "", 0}}, real_extra.str()};
   Figure f{"root_locus", {plane, real}};
   renderFigures(out, {f});
 }

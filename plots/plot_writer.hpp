@@ -33,6 +33,7 @@ struct Panel {
   bool log_x = false, log_y = false;
   std::vector<Series> series;
   std::string extra;   ///< further gnuplot commands for this panel (arrows, ranges)
+  std::string key = "";  ///< legend placement; empty: outside right (one column), inside top right (a grid)
 };
 
 struct Figure {
@@ -40,6 +41,8 @@ struct Figure {
   std::vector<Panel> panels;  ///< stacked vertically
   std::string script = "";  ///< if set, gnuplot commands drawing the figure instead of the panels (e.g. splot maps)
   int width_px = 0, height_px = 0;  ///< image size; 0: 1000 wide, as tall as the panels need (700 for a script)
+  int columns = 1;  ///< panels fill a grid of this many columns, row by row (a composite figure)
+  std::string title = "";  ///< over the whole figure (a composite's caption)
 };
 
 /// Renders every figure with one gnuplot process; throws std::runtime_error naming the figure

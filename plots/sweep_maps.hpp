@@ -1,7 +1,9 @@
 #pragma once
-// 2-D maps of a finished sweep: one heatmap per output over the first two parameters, with the
-// boundary drawn where the output crosses its pass/fail level (small-gain margin 1, passivity
-// min eigenvalue 0, max real pole 0, pass flags 0.5).
+// 2-D maps of a finished sweep: one map per output over the first two parameters, one cell per
+// grid point centred on it and coloured by that point's value (a two-colour scale for 0/1 flags),
+// a labelled colour bar with the unit, the points that failed with an error marked, and the
+// pass/fail boundary (plots/quantity_labels.hpp: small-gain margin 1, passivity 0, largest real
+// pole 0, flags 0.5, steps 7.5) drawn between the cells on either side of it.
 
 #include <string>
 
@@ -11,6 +13,8 @@
 namespace vmc {
 
 /// Needs a Cartesian (grid or list) sweep of at least two parameters; reads the sweep's CSV.
+/// Writes map_OUTPUT.csv (one row per drawn cell: centre, edges, value), map_OUTPUT_failed.csv and
+/// map_OUTPUT_boundary.csv when there are any, and the figure map_OUTPUT (PNG, SVG, .gp).
 void writeSweepMaps(const OutputDirectory& out, const SweepSpec& spec, const std::string& csv_path);
 
 }  // namespace vmc

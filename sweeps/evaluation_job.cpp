@@ -27,6 +27,16 @@ class AnalyzeJob : public EvaluationJob {
   explicit AnalyzeJob(ProblemConfig base) : base_(std::move(base)) {}
   std::string description() const override { return "vmc analyze"; }
   bool hasParameter(const std::string& name) const override { return base_.values.count(name) > 0; }
+  std::string parameterUnit(const std::string& name) const override {
+    // The unit is the last parenthesised group of the flag's description, e.g. "(rad/s)".
+    for (const ScalarParameter& p : scalarParameters())
+      if (p.key == name) {
+        const auto open = p.description.rfind('('), close = p.description.rfind(')');
+        if (open != std::string::npos && close > open && p.description.find(' ', open) > close)
+          return p.description.substr(open + 1, close - open - 1);
+      }
+    return "";
+  }
   std::vector<std::string> outputNames() const override { return analyzeOutputNames(); }
   std::vector<double> evaluate(const std::vector<std::string>& names, const std::vector<double>& values,
                                const std::vector<std::string>& outputs) const override {
@@ -50,6 +60,11 @@ class SimulationJob : public EvaluationJob {
   }
   std::string description() const override { return "vmc sim " + scenario_.name(); }
   bool hasParameter(const std::string& name) const override { return scenario_.parameters().count(name) > 0; }
+  std::string parameterUnit(const std::string& name) const override {
+    const ScenarioParameters p = scenario_.parameters();
+    const auto it = p.find(name);
+    return it == p.end() || it->second.unit == "-" ? "" : it->second.unit;
+  }
   std::vector<std::string> outputNames() const override {
     std::vector<std::string> names = metrics_;
     for (const char* extra : {"pass", "fell", "complete", "sim_s", "wall_s"}) names.push_back(extra);

@@ -29,6 +29,8 @@ class EvaluationJob {
   virtual ~EvaluationJob() = default;
   virtual std::string description() const = 0;                 ///< "vmc analyze", "vmc sim stupid-walking"
   virtual bool hasParameter(const std::string& name) const = 0;
+  /// The unit of a parameter ("m", "N s/m"; "" when unknown or dimensionless), for axis labels.
+  virtual std::string parameterUnit(const std::string& name) const = 0;
   virtual std::vector<std::string> outputNames() const = 0;     ///< every output it can give
   bool hasOutput(const std::string& name) const;
   /// The outputs at the point names[i] = values[i]; throws for an invalid point or a failed run.

@@ -1,0 +1,112 @@
+#include "plots/sweep_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+
+#include "models/parameter_error.hpp"
+
+namespace vmc {
+
+namespace {
+
+std::vector<std::string> splitCsv(const std::string& line) {
+  std::vector<std::string> fields(1);
+  bool quoted = false;
+  for (char c : line) {
+    if (c == '"') quoted = !quoted;
+    else if (c == ',' && !quoted) fields.emplace_back();
+    else fields.back() += c;
+  }
+  return fields;
+}
+
+double number(const std::string& field) {
+  if (field.empty()) return NAN;
+  try {
+    return std::stod(field);
+  } catch (const std::exception&) {
+    return NAN;
+  }
+}
+
+QuantityLabel parameterLabel(const SweepSpec& spec, const std::string& name) {
+  QuantityLabel q = quantityLabel(name);
+  if (q.unit.empty() && spec.job) q.unit = spec.job->parameterUnit(name);
+  return q;
+}
+
+size_t indexOf(const std::vector<double>& sorted, double v) {
+  return std::lower_bound(sorted.begin(), sorted.end(), v) - sorted.begin();
+}
+
+}  // namespace
+
+SweepGrid readSweepGrid(const SweepSpec& spec, const std::string& csv_path) {
+  if (spec.parameters.size() < 2 || spec.parameters.front().kind == GridKind::LatinHypercube)
+    throw ParameterError("plots", "maps need a grid or list sweep of at least two parameters");
+  std::ifstream csv(csv_path);
+  std::string line;
+  if (!csv || !std::getline(csv, line)) throw std::runtime_error("cannot read the sweep's CSV " + csv_path);
+  const std::vector<std::string> header = splitCsv(line);
+  const auto column = [&](const std::string& name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    if (it == header.end()) throw std::runtime_error(csv_path + " has no column '" + name + "'");
+    return static_cast<size_t>(it - header.begin());
+  };
+  SweepGrid g;
+  g.x_name = spec.parameters[0].name, g.y_name = spec.parameters[1].name;
+  g.x_label = parameterLabel(spec, g.x_name), g.y_label = parameterLabel(spec, g.y_name);
+  g.log_x = spec.parameters[0].kind == GridKind::Log, g.log_y = spec.parameters[1].kind == GridKind::Log;
+  g.outputs = spec.outputs;
+  g.further_parameters = spec.parameters.size() - 2;
+  const size_t cx = column(g.x_name), cy = column(g.y_name), ce = column("error");
+  std::vector<size_t> further, outputs;
+  for (size_t d = 2; d < spec.parameters.size(); ++d) further.push_back(column(spec.parameters[d].name));
+  for (const std::string& o : spec.outputs) outputs.push_back(column(o));
+  std::vector<std::vector<std::string>> rows;
+  while (std::getline(csv, line))
+    if (!line.empty()) rows.push_back(splitCsv(line));
+  for (const auto& r : rows)
+    if (r.size() < header.size()) throw std::runtime_error(csv_path + ": a row has fewer fields than the header");
+  // The first slice of the further parameters: the values the first row has.
+  std::vector<std::vector<std::string>> slice;
+  for (const auto& r : rows) {
+    bool first = true;
+    for (size_t c : further) first = first && r[c] == rows.front()[c];
+    if (first) slice.push_back(r);
+  }
+  for (const auto& r : slice) g.x_values.push_back(number(r[cx])), g.y_values.push_back(number(r[cy]));
+  for (std::vector<double>* v : {&g.x_values, &g.y_values}) {
+    std::sort(v->begin(), v->end());
+    v->erase(std::unique(v->begin(), v->end()), v->end());
+  }
+  for (const auto& r : slice) {
+    SweepGridPoint p;
+    p.ix = indexOf(g.x_values, number(r[cx])), p.iy = indexOf(g.y_values, number(r[cy]));
+    for (size_t c : outputs) p.outputs.push_back(number(r[c]));
+    p.error = r[ce];
+    g.points.push_back(p);
+  }
+  return g;
+}
+
+std::vector<double> cellEdges(const std::vector<double>& centres, bool log_axis) {
+  const size_t n = centres.size();
+  if (n == 0) return {};
+  const bool log = log_axis && centres.front() > 0.0;
+  const auto to = [log](double v) { return log ? std::log(v) : v; };
+  const auto from = [log](double v) { return log ? std::exp(v) : v; };
+  std::vector<double> edges(n + 1);
+  if (n == 1) {
+    const double c = centres[0], half = c != 0.0 ? 0.1 * std::abs(c) : 0.5;
+    return {log ? c / 1.1 : c - half, log ? c * 1.1 : c + half};
+  }
+  for (size_t i = 1; i < n; ++i) edges[i] = from(0.5 * (to(centres[i - 1]) + to(centres[i])));
+  edges[0] = from(to(centres[0]) - 0.5 * (to(centres[1]) - to(centres[0])));
+  edges[n] = from(to(centres[n - 1]) + 0.5 * (to(centres[n - 1]) - to(centres[n - 2])));
+  return edges;
+}
+
+}  // namespace vmc
