@@ -94,6 +94,8 @@ file(GLOB VMC_OUTPUT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plots
 add_library(vmc_output ${VMC_OUTPUT_SOURCES})
 target_include_directories(vmc_output PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vmc_output PUBLIC vmc_analysis vmc_virtual_models vmc_sweeps vmc_simulation nlohmann_json::nlohmann_json Boost::iostreams Boost::filesystem Boost::system)
+# The version output folders and reports record (reports/run_metadata.hpp).
+target_compile_definitions(vmc_output PRIVATE VMC_VERSION="${PROJECT_VERSION}")
 
 # Command-line front end.
 file(GLOB VMC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)

@@ -4,9 +4,11 @@
 #include <iostream>
 
 #include "analysis/realisability/realisability_report.hpp"
+#include "cli/report_command.hpp"
 #include "plots/analysis_plots.hpp"
 #include "reports/analysis_report.hpp"
 #include "reports/output_directory.hpp"
+#include "reports/run_metadata.hpp"
 
 namespace vmc::cli {
 
@@ -19,21 +21,30 @@ AnalyzeCommand::AnalyzeCommand(CLI::App& parent) {
   flags_ = std::make_unique<ProblemFlags>(*app_);
   app_->add_flag("--json", json_, "print one JSON object instead of the table");
   app_->add_option("--out", out_dir_, "write CSV data, PNG and SVG plots (and their gnuplot scripts) to this folder");
+  app_->add_option("--report", report_, "write one self-contained HTML page of this run (see vmc report)");
 }
 
 int AnalyzeCommand::run() {
+  if (!report_.empty()) checkReportTarget("--report", report_);
   const ProblemConfig config = flags_->resolve();
   const LinearVmcProblem problem = config.build();
   const RealisabilityReport report = analyzeRealisability(problem, config["wb"], config["wenv"]);
   const nlohmann::json json = analysisJson(report, config.relevantValues(), config.actuator);
   if (json_) std::cout << json.dump(2) << "\n";
   else printAnalysisTable(std::cout, report, config.relevantValues(), config.actuator);
-  if (!out_dir_.empty()) {
-    OutputDirectory out(out_dir_);
-    std::ofstream(out.file("analysis.json")) << json.dump(2) << "\n";
+  const std::filesystem::path folder = out_dir_.empty() && !report_.empty() ? scratchOutputFolder("analyze") : std::filesystem::path(out_dir_);
+  if (!folder.empty()) {
+    OutputDirectory out(folder);
+    nlohmann::json recorded = json;
+    recorded["run"] = runJson(command_line_);
+    std::ofstream(out.file("analysis.json")) << recorded.dump(2) << "\n";
     writeAnalysisPlots(out, problem, report, config.relevantValues());
     out.commit();
-    std::cerr << "vmc analyze: wrote results and plots to " << out.target().string() << "\n";
+    if (!out_dir_.empty()) std::cerr << "vmc analyze: wrote results and plots to " << out.target().string() << "\n";
+  }
+  if (!report_.empty()) {
+    writeReport("analyze", {folder}, report_);
+    if (out_dir_.empty()) std::filesystem::remove_all(folder);
   }
   return 0;
 }

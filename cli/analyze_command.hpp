@@ -16,7 +16,7 @@ class AnalyzeCommand : public Command {
  private:
   std::unique_ptr<ProblemFlags> flags_;
   bool json_ = false;
-  std::string out_dir_;
+  std::string out_dir_, report_;
 };
 
 }  // namespace vmc::cli

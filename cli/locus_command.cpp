@@ -6,9 +6,11 @@
 #include "analysis/loci/parameter_locus.hpp"
 #include "analysis/realisability/closed_loop.hpp"
 #include "models/parameter_error.hpp"
+#include "cli/report_command.hpp"
 #include "plots/analysis_plots.hpp"
 #include "reports/analysis_report.hpp"
 #include "reports/output_directory.hpp"
+#include "reports/run_metadata.hpp"
 
 namespace vmc::cli {
 
@@ -27,9 +29,11 @@ LocusCommand::LocusCommand(CLI::App& parent) {
       ->capture_default_str();
   app_->add_flag("--json", json_, "print one JSON object instead of the table");
   app_->add_option("--out", out_dir_, "write locus.csv and the root-locus plot (PNG, SVG) to this folder");
+  app_->add_option("--report", report_, "write one self-contained HTML page of this run (see vmc report)");
 }
 
 int LocusCommand::run() {
+  if (!report_.empty()) checkReportTarget("--report", report_);
   const ProblemConfig base = flags_->resolve();
   if (!base.values.count(param_)) throw ParameterError("param", "unknown parameter '" + param_ + "'");
   if (!base.affectsProblem(param_))
@@ -51,12 +55,19 @@ int LocusCommand::run() {
   const nlohmann::json json = locusJson(locus, param_, from_, to_);
   if (json_) std::cout << json.dump() << "\n";
   else printLocusTable(std::cout, locus, param_, from_, to_);
-  if (!out_dir_.empty()) {
-    OutputDirectory out(out_dir_);
-    std::ofstream(out.file("locus.json")) << json.dump() << "\n";
+  const std::filesystem::path folder = out_dir_.empty() && !report_.empty() ? scratchOutputFolder("locus") : std::filesystem::path(out_dir_);
+  if (!folder.empty()) {
+    OutputDirectory out(folder);
+    nlohmann::json recorded = json;
+    recorded["run"] = runJson(command_line_);
+    std::ofstream(out.file("locus.json")) << recorded.dump() << "\n";
     writeLocusPlots(out, locus, param_);
     out.commit();
-    std::cerr << "vmc locus: wrote results and plots to " << out.target().string() << "\n";
+    if (!out_dir_.empty()) std::cerr << "vmc locus: wrote results and plots to " << out.target().string() << "\n";
+  }
+  if (!report_.empty()) {
+    writeReport("locus", {folder}, report_);
+    if (out_dir_.empty()) std::filesystem::remove_all(folder);
   }
   return 0;
 }

@@ -19,7 +19,7 @@ class LocusCommand : public Command {
   double from_ = 1.0, to_ = 60.0;
   double max_move_ = 0.02;
   bool json_ = false;
-  std::string out_dir_;
+  std::string out_dir_, report_;
 };
 
 }  // namespace vmc::cli

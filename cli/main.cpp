@@ -8,11 +8,13 @@
 #include "cli/forces_dual_leg_command.hpp"
 #include "cli/forces_trot_support_command.hpp"
 #include "cli/locus_command.hpp"
+#include "cli/report_command.hpp"
 #include "cli/saturation_command.hpp"
 #include "cli/sim_command.hpp"
 #include "cli/sweep_command.hpp"
 #include "cli/tune_command.hpp"
 #include "models/parameter_error.hpp"
+#include "reports/run_metadata.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"vmc: design and analyse virtual model control of legged robots under real actuator limits "
@@ -32,6 +34,7 @@ int main(int argc, char** argv) {
   commands.push_back(std::make_unique<vmc::cli::SimCommand>(app));
   commands.push_back(std::make_unique<vmc::cli::SweepCommand>(app));
   commands.push_back(std::make_unique<vmc::cli::TuneCommand>(app));
+  commands.push_back(std::make_unique<vmc::cli::ReportCommand>(app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -48,6 +51,7 @@ int main(int argc, char** argv) {
     for (const CLI::App* a = command->app()->get_parent(); a && a->get_parent(); a = a->get_parent())
       name = a->get_name() + " " + name;
     try {
+      command->setCommandLine(vmc::shellCommandLine(argc, argv));
       return command->run();
     } catch (const vmc::ParameterError& e) {
       std::cerr << "vmc " << name << ": error: " << e.what() << "\n";

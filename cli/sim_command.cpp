@@ -6,8 +6,10 @@
 
 #include <unistd.h>
 
+#include "cli/report_command.hpp"
 #include "models/parameter_error.hpp"
 #include "reports/progress_bar.hpp"
+#include "reports/run_metadata.hpp"
 #include "reports/simulation_report.hpp"
 
 namespace vmc::cli {
@@ -75,6 +77,7 @@ SimCommand::SimCommand(CLI::App& parent) {
   app_->add_option("--ground-slope", ground_slope_, "ground slope along +x, rad (uphill > 0; cvode engine)");
   app_->add_option("--ground-step", ground_steps_, "a step in the ground at X m rising H m, as X:H (repeatable; H < 0 steps down)");
   app_->add_option("--set", sets_, "scenario parameter NAME=VALUE (repeatable; see --list)");
+  app_->add_option("--report", report_, "write one self-contained HTML page of this run (see vmc report)");
 }
 
 int SimCommand::run() {
@@ -103,7 +106,8 @@ int SimCommand::run() {
     for (const auto& text : ground_steps_) ground.steps.push_back(parseGroundStep(text));
     options.ground = ground;
   }
-  withOverrides(scenario.parameters(), options.overrides);  // validate names before any work
+  const ScenarioParameters parameters = withOverrides(scenario.parameters(), options.overrides);  // validated before any work
+  if (!report_.empty()) checkReportTarget("--report", report_);
   const bool terminal = isatty(STDERR_FILENO) && !json_;
 
   auto runOn = [&](SimulationEngine engine, const std::string& label) {
@@ -128,11 +132,20 @@ int SimCommand::run() {
     if (second) printEngineComparison(std::cout, run, *second);
   }
   if (!run.sim.complete) std::cerr << "vmc sim: " << run.sim.failure << "\n";
-  if (!out_dir_.empty()) {
-    OutputDirectory out(out_dir_);
-    writeSimulationOutput(out, run, j);
+  const std::filesystem::path folder = out_dir_.empty() && !report_.empty() ? scratchOutputFolder("sim") : std::filesystem::path(out_dir_);
+  if (!folder.empty()) {
+    OutputDirectory out(folder);
+    nlohmann::json recorded = j, params = nlohmann::json::object();
+    for (const auto& [name, p] : parameters) params[name] = {{"value", p.value}, {"unit", p.unit}, {"doc", p.doc}};
+    recorded["parameters"] = params;
+    recorded["run"] = runJson(command_line_);
+    writeSimulationOutput(out, run, recorded, second ? &*second : nullptr);
     out.commit();
-    std::cerr << "vmc sim: wrote " << out.target().string() << (run.sim.complete ? "" : " (INCOMPLETE)") << "\n";
+    if (!out_dir_.empty()) std::cerr << "vmc sim: wrote " << out.target().string() << (run.sim.complete ? "" : " (INCOMPLETE)") << "\n";
+  }
+  if (!report_.empty()) {
+    writeReport("sim", {folder}, report_);
+    if (out_dir_.empty()) std::filesystem::remove_all(folder);
   }
   if (!run.sim.complete) return 3;
   return run.pass && (!second || second->sim.complete) ? 0 : 1;

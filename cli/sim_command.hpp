@@ -14,7 +14,7 @@ class SimCommand : public Command {
   int run() override;
 
  private:
-  std::string scenario_, out_dir_, actuator_, engine_ = "cvode", control_;
+  std::string scenario_, out_dir_, report_, actuator_, engine_ = "cvode", control_;
   std::vector<std::string> sets_, ground_steps_;
   double ground_slope_ = 0.0;
   double t_end_ = 0.0, rtol_ = 0.0;

@@ -13,7 +13,7 @@ class SweepCommand : public Command {
   int run() override;
 
  private:
-  std::string spec_path_, out_csv_, plots_dir_;
+  std::string spec_path_, out_csv_, plots_dir_, report_;
   int threads_ = 0;
   bool resume_ = false;
 };

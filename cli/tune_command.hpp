@@ -13,7 +13,7 @@ class TuneCommand : public Command {
   int run() override;
 
  private:
-  std::string spec_path_, out_dir_;
+  std::string spec_path_, out_dir_, report_;
   int threads_ = 0;
   bool json_ = false;
 };

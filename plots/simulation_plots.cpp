@@ -15,10 +15,18 @@ namespace {
 
 const std::string kTime = "t_s";
 
-/// Line colours, black first as in the thesis figures.
-const char* const kColours[] = {"#000000", "#0060ad", "#dd181f", "#00a040", "#9400d3", "#e69f00", "#56b4e9", "#8b4513"};
+/// Line colours of measured values; set points and desired values (dashed) take their own
+/// colours, so that a desired and an actual torque are told apart by more than the dash.
+const char* const kColours[] = {"#0060ad", "#00a040", "#303030", "#9400d3", "#8b4513", "#56b4e9", "#e69f00", "#000000"};
+const char* const kDashedColours[] = {"#dd181f", "#e69f00", "#9400d3"};
 
 std::string colour(size_t i) { return kColours[i % (sizeof(kColours) / sizeof(kColours[0]))]; }
+std::string dashedColour(size_t i) { return kDashedColours[i % (sizeof(kDashedColours) / sizeof(kDashedColours[0]))]; }
+
+/// Longer runs than this show their last kWindow_s in the main figure, and the whole run decimated
+/// in NAME_overview (70 s of walking at full resolution is a solid band).
+constexpr double kWindowAfter_s = 20.0, kWindow_s = 10.0;
+constexpr std::size_t kOverviewPoints = 1500;
 
 /// A gnuplot double-quoted string (backslashes and quotes escaped).
 std::string quoted(const std::string& s) {
@@ -92,19 +100,76 @@ void checkStick(const TraceTable& trace, const StickFigureSpec& spec) {
 
 // ---- time-history grids ----
 
-/// One data block per series (gnuplot `index k`), each decimated on its own values.
+/// Centred moving mean over window_s (the window shrinks at the ends of the run).
+std::vector<double> movingMean(const std::vector<double>& t, const std::vector<double>& y, double window_s) {
+  std::vector<double> mean(y.size(), NAN);
+  size_t lo = 0, hi = 0;
+  double sum = 0.0;
+  size_t count = 0;
+  for (size_t i = 0; i < y.size(); ++i) {
+    while (hi < y.size() && t[hi] <= t[i] + 0.5 * window_s) {
+      if (std::isfinite(y[hi])) sum += y[hi], ++count;
+      ++hi;
+    }
+    while (t[lo] < t[i] - 0.5 * window_s) {
+      if (std::isfinite(y[lo])) sum -= y[lo], --count;
+      ++lo;
+    }
+    if (count) mean[i] = sum / count;
+  }
+  return mean;
+}
+
+/// The rows from t_from_s on.
+size_t firstRowAt(const std::vector<double>& t, double t_from_s) {
+  return std::lower_bound(t.begin(), t.end(), t_from_s) - t.begin();
+}
+
+/// One data block per series (gnuplot `index k`) over the rows from t_from_s on, each decimated
+/// on its own values to at most max_points.
 void writeSeriesBlocks(const OutputDirectory& out, const std::string& file, const TraceTable& trace,
-                       const TraceFigureSpec& spec) {
+                       const TraceFigureSpec& spec, double t_from_s, size_t max_points) {
   std::ofstream f(out.file(file));
-  const std::vector<double> t = trace.values(kTime);
+  const std::vector<double> t_all = trace.values(kTime);
+  const size_t first = firstRowAt(t_all, t_from_s);
+  const std::vector<double> t(t_all.begin() + first, t_all.end());
   for (const TracePanel& p : spec.panels)
     for (const TraceSeries& s : p.series) {
-      const std::vector<double> y = trace.values(s.column);
-      f << "# " << kTime << "," << s.column << "\n";
-      for (size_t i : plotRowIndices(y)) f << number(t[i]) << "," << number(y[i]) << "\n";
+      std::vector<double> y = trace.values(s.column);
+      if (s.mean_window_s > 0.0) y = movingMean(t_all, y, s.mean_window_s);
+      y.erase(y.begin(), y.begin() + first);
+      f << "# " << kTime << "," << s.column << (s.mean_window_s > 0.0 ? " (moving mean over " + number(s.mean_window_s) + " s)" : "") << "\n";
+      for (size_t i : plotRowIndices(y, max_points)) f << number(t[i]) << "," << number(y[i]) << "\n";
       f << "\n\n";
     }
   if (!f) throw std::runtime_error("cannot write " + out.file(file).string());
+}
+
+/// The y range a panel's data has after the first moments of the run, when the start alone would
+/// stretch it more than threefold (a −1200 W spike at t = 0 flattens 6 s of power to a line).
+struct ClippedRange {
+  double lo = 0.0, hi = 0.0, peak = 0.0, peak_t_s = 0.0;
+  bool clipped = false;
+};
+
+ClippedRange transientClip(const TraceTable& trace, const TracePanel& p, double t_from_s) {
+  const std::vector<double> t = trace.values(kTime);
+  const double duration = t.back() - t.front(), settle = t_from_s + std::min(0.2, 0.05 * duration);
+  double lo = HUGE_VAL, hi = -HUGE_VAL, all_lo = HUGE_VAL, all_hi = -HUGE_VAL, peak = 0.0, peak_t = 0.0;
+  for (const TraceSeries& s : p.series) {
+    const std::vector<double> y = trace.values(s.column);
+    for (size_t i = firstRowAt(t, t_from_s); i < y.size(); ++i) {
+      if (!std::isfinite(y[i])) continue;
+      all_lo = std::min(all_lo, y[i]), all_hi = std::max(all_hi, y[i]);
+      if (t[i] >= settle) lo = std::min(lo, y[i]), hi = std::max(hi, y[i]);
+      else if (std::abs(y[i]) > std::abs(peak)) peak = y[i], peak_t = t[i];
+    }
+  }
+  ClippedRange c;
+  if (!(hi > lo) || !(all_hi > all_lo)) return c;
+  const double span = hi - lo;
+  if (all_hi - all_lo > 3.0 * span) c = {lo - 0.1 * span, hi + 0.1 * span, peak, peak_t, true};
+  return c;
 }
 
 /// Only the lowest panel of each grid column carries the time label, as in the thesis figures.
@@ -119,59 +184,114 @@ std::vector<bool> lowestInColumn(const TraceFigureSpec& spec) {
   return lowest;
 }
 
-std::string seriesStyle(const TraceSeries& s, size_t colour_index) {
+std::string seriesStyle(const TraceSeries& s, size_t colour_index, double line_width) {
   // The state machine is piecewise constant: steps show when it switches instead of ramps between states.
   const std::string with = s.column == "state" ? "steps" : "lines";
-  return with + " lw 1.5 lc rgb '" + colour(colour_index) + "' dt " + (s.dashed ? "2" : "1");
+  return with + " lw " + number(line_width) + " lc rgb '" + (s.dashed ? dashedColour(colour_index) : colour(colour_index)) +
+         "' dt " + (s.dashed ? "2" : "1");
 }
 
-std::string panelScript(const TracePanel& p, bool time_label, const std::string& file, size_t& block,
-                        const std::string& t_range) {
+/// How one rendering of a grid is drawn: over which rows, how finely, how thick.
+struct GridView {
+  double t_from_s = 0.0;
+  size_t max_points = kMaxPlotPoints;
+  double line_width = 1.5;
+};
+
+std::string panelScript(const TraceTable& trace, const TracePanel& p, bool time_label, const std::string& file, size_t& block,
+                        const std::string& t_range, const GridView& view) {
   if (p.series.empty()) return "set multiplot next\n";
+  const ClippedRange clip = transientClip(trace, p, view.t_from_s);
+  std::string title = p.title;
+  if (clip.clipped)
+    title += " (start clipped: " + number(std::round(clip.peak * 100.0) / 100.0) + " at t = " + number(clip.peak_t_s) + " s)";
   std::ostringstream g;
-  g << "set title " << quoted(p.title) << "\nset ylabel " << quoted(p.ylabel) << "\n"
+  g << "set title " << quoted(title) << "\nset ylabel " << quoted(p.ylabel) << "\n"
     << (time_label ? "set xlabel \"t (s)\"\n" : "unset xlabel\n") << "set xrange " << t_range << "\n";
   const bool only_state = std::all_of(p.series.begin(), p.series.end(), [](const TraceSeries& s) { return s.column == "state"; });
-  g << (only_state ? "set ytics 1\nset yrange [*:*] extend\n" : "set ytics autofreq\nset yrange [*:*]\n");
+  if (!p.state_names.empty()) {
+    // Named states as the tic labels: "double support", not "1".
+    int lo = p.state_names.front().first, hi = lo;
+    g << "set ytics (";
+    for (size_t i = 0; i < p.state_names.size(); ++i) {
+      g << (i ? ", " : "") << quoted(p.state_names[i].second) << " " << p.state_names[i].first;
+      lo = std::min(lo, p.state_names[i].first), hi = std::max(hi, p.state_names[i].first);
+    }
+    g << ")\nset yrange [" << lo - 0.5 << ":" << hi + 0.5 << "]\n";
+  } else if (only_state) {
+    g << "set ytics 1\nset yrange [*:*] extend\n";
+  } else if (clip.clipped) {
+    g << "set ytics autofreq\nset yrange [" << number(clip.lo) << ":" << number(clip.hi) << "]\n";
+  } else {
+    g << "set ytics autofreq\nset yrange [*:*]\n";
+  }
   // A lone series is named by the panel title; a legend is drawn only to tell several apart, with
   // head room above the data so it covers none of it.
   const bool legend = p.series.size() > 1;
-  g << (legend ? "set key\nset offsets 0, 0, graph 0.3, 0\n" : "set key off\nset offsets 0, 0, 0, 0\n") << "plot ";
-  size_t solid_before = 0;
+  g << (legend && !clip.clipped ? "set key\nset offsets 0, 0, graph 0.3, 0\n"
+                                : legend ? "set key\nset offsets 0, 0, 0, 0\n" : "set key off\nset offsets 0, 0, 0, 0\n")
+    << "plot ";
+  size_t solid_before = 0, dashed_before = 0;
   for (size_t i = 0; i < p.series.size(); ++i) {
     const TraceSeries& s = p.series[i];
-    // A dashed set point takes the colour of the solid series next to it, so the pair reads as one.
-    const size_t colour_index = s.dashed ? (solid_before > 0 ? solid_before - 1 : 0) : solid_before++;
-    g << (i ? ", \\\n     " : "") << quoted(file) << " index " << block++ << " using 1:2 with " << seriesStyle(s, colour_index)
-      << " title " << quoted(s.label.empty() ? s.column : s.label);
+    const size_t colour_index = s.dashed ? dashed_before++ : solid_before++;
+    g << (i ? ", \\\n     " : "") << quoted(file) << " index " << block++ << " using 1:2 with "
+      << seriesStyle(s, colour_index, view.line_width) << " title " << quoted(s.label.empty() ? s.column : s.label);
   }
   return g.str() + "\n";
+}
+
+/// Characters of the longest state name a panel shows as y tics (they need a wider left margin).
+size_t longestStateName(const TraceFigureSpec& spec) {
+  size_t n = 0;
+  for (const TracePanel& p : spec.panels)
+    for (const auto& [_, name] : p.state_names) n = std::max(n, name.size());
+  return n;
 }
 
 int gridRows(const TraceFigureSpec& spec) {
   return static_cast<int>((spec.panels.size() + spec.columns - 1) / spec.columns);
 }
 
-Figure traceFigure(const OutputDirectory& out, const TraceTable& trace, const TraceFigureSpec& spec) {
-  const std::string file = spec.name + ".dat";
-  writeSeriesBlocks(out, file, trace, spec);
+Figure traceFigure(const OutputDirectory& out, const TraceTable& trace, const TraceFigureSpec& spec,
+                   const std::string& name, const std::string& title, const GridView& view) {
+  const std::string file = name + ".dat";
+  writeSeriesBlocks(out, file, trace, spec, view.t_from_s, view.max_points);
   const int rows = gridRows(spec), t = trace.column(kTime);
-  const std::string t_range = "[" + number(trace.rows.front()[t]) + ":" + number(trace.rows.back()[t]) + "]";
-  // Fixed margins and spacing keep the panels of one column aligned whatever their tic labels are.
-  const double top = 1.0 - 45.0 / (235.0 * rows + 45.0), cell = top / rows;
+  const double t_from = std::max(view.t_from_s, trace.rows.front()[t]);
+  const std::string t_range = "[" + number(t_from) + ":" + number(trace.rows.back()[t]) + "]";
+  const int width = std::max(1000, 420 * spec.columns), height = 235 * rows + 45;
+  // Fixed margins and spacing keep the panels of one column aligned whatever their tic labels are;
+  // in pixels, so that the y labels are never clipped (state names need more).
+  const double names_px = 6.5 * static_cast<double>(longestStateName(spec));
+  const double left = (100.0 + names_px) / width, gap = (95.0 + names_px) / width;
+  const double top = 1.0 - 45.0 / height, cell = top / rows;
   std::ostringstream g;
   g << "set grid\nset key top right opaque samplen 3 font ',8'\nset tics font ',8'\n"
-    << "set multiplot layout " << rows << "," << spec.columns << " rowsfirst title " << quoted(spec.title) << " font ',12'"
-    << " margins 0.07,0.98," << number(0.25 * cell) << "," << number(top - 0.09 * cell) << " spacing 0.08,"
-    << number(0.3 * cell) << "\n";
+    << "set multiplot layout " << rows << "," << spec.columns << " rowsfirst title " << quoted(title) << " font ',12'"
+    << " margins " << number(left) << "," << number(1.0 - 20.0 / width) << "," << number(0.25 * cell) << ","
+    << number(top - 0.09 * cell) << " spacing " << number(gap) << "," << number(0.3 * cell) << "\n";
   const std::vector<bool> lowest = lowestInColumn(spec);
   size_t block = 0;
-  for (size_t i = 0; i < spec.panels.size(); ++i) g << panelScript(spec.panels[i], lowest[i], file, block, t_range);
+  for (size_t i = 0; i < spec.panels.size(); ++i)
+    g << panelScript(trace, spec.panels[i], lowest[i], file, block, t_range, view);
   g << "unset multiplot\n";
-  Figure f{spec.name, {}, g.str()};
-  f.width_px = std::max(1000, 420 * spec.columns);
-  f.height_px = 235 * rows + 45;
+  Figure f{name, {}, g.str()};
+  f.width_px = width;
+  f.height_px = height;
   return f;
+}
+
+/// The scenario's grid; a run longer than kWindowAfter_s shows its last kWindow_s there and the
+/// whole run, decimated, in NAME_overview.
+std::vector<Figure> traceFigures(const OutputDirectory& out, const TraceTable& trace, const TraceFigureSpec& spec) {
+  const std::vector<double> t = trace.values(kTime);
+  const double duration = t.back() - t.front();
+  if (duration <= kWindowAfter_s) return {traceFigure(out, trace, spec, spec.name, spec.title, GridView{})};
+  GridView window{t.back() - kWindow_s, kMaxPlotPoints, 1.5}, overview{t.front(), kOverviewPoints, 0.8};
+  return {traceFigure(out, trace, spec, spec.name, spec.title + ": the last " + number(kWindow_s) + " s", window),
+          traceFigure(out, trace, spec, spec.name + "_overview",
+                      spec.title + ": the whole " + number(std::round(duration)) + " s run (decimated)", overview)};
 }
 
 // ---- stick figures ----
@@ -287,13 +407,16 @@ Figure stickFigure(const OutputDirectory& out, const TraceTable& trace, const St
     << "set size ratio -1\n"  // equal scales in x and z: the robot is drawn undistorted
     << "set xrange [" << number(e.x_lo - x_pad) << ":" << number(e.x_hi + x_pad) << "]\n"
     << "set yrange [" << number(e.z_lo - z_pad) << ":" << number(e.z_hi + z_pad) << "]\n"
-    << "set key below horizontal\nset grid lc rgb '#e0e0e0'\n"
+    << "set key outside right top vertical\nset grid lc rgb '#e0e0e0'\n"
     << stickPlotCommand(spec, snapshots, paths);
   Figure f{spec.name, {}, g.str()};
-  // A long walk gets a wider picture (about 300 px per metre) so the robot stays legible.
+  // The canvas fits the scene at equal scales: a small robot (the 30 cm foot) is enlarged to about
+  // 1000 px across, a long walk gets 300 px per metre so that the robot stays legible; the legend
+  // has its own column on the right.
   const double x_span = e.x_hi - e.x_lo + 2 * x_pad, z_span = e.z_hi - e.z_lo + 2 * z_pad;
-  f.width_px = static_cast<int>(std::clamp(300.0 * x_span + 200.0, 1400.0, 6000.0));
-  f.height_px = static_cast<int>(std::clamp((f.width_px - 120.0) * z_span / x_span + 170.0, 360.0, 1400.0));
+  const double px_per_m = std::min(700.0 / z_span, std::max(300.0, 1000.0 / x_span));
+  f.width_px = static_cast<int>(std::clamp(px_per_m * x_span + 330.0, 700.0, 6000.0));
+  f.height_px = static_cast<int>(std::clamp(px_per_m * z_span + 150.0, 300.0, 1400.0));
   return f;
 }
 
@@ -331,13 +454,35 @@ size_t snapshotCount(double duration_s, double period_s) {
   return static_cast<size_t>(std::floor(duration_s / period_s + 1e-9)) + 1;
 }
 
+TraceTable withAuditColumns(const TraceTable& trace) {
+  TraceTable t = trace;
+  const bool dissipation = trace.has("dissipation_w"), residual = trace.has("V_j") && trace.has("E_dissipated_j");
+  if (!dissipation && !residual) return t;
+  const int d = dissipation ? trace.column("dissipation_w") : -1;
+  const int v = residual ? trace.column("V_j") : -1, e = residual ? trace.column("E_dissipated_j") : -1;
+  if (dissipation) t.columns.push_back(kNegativeDissipation);
+  if (residual) t.columns.push_back(kAuditResidual);
+  const double v0 = residual && !trace.rows.empty() ? trace.rows.front()[v] : 0.0;
+  const double e0 = residual && !trace.rows.empty() ? trace.rows.front()[e] : 0.0;
+  for (auto& row : t.rows) {
+    const std::vector<double> source = row;
+    if (dissipation) row.push_back(-source[d]);
+    if (residual) row.push_back(source[v] - v0 + (source[e] - e0));  // eq 5.9 integrated: 0 when V̇ = −dissipation
+  }
+  return t;
+}
+
 TraceFigureSpec energyFigureSpec(const TraceTable& trace, const std::string& name) {
-  TraceFigureSpec spec{name, "Lyapunov energy audit (chapter 5): V = kinetic + gravity potential + virtual spring and force potentials + actuator energy", 3, {}};
+  TraceFigureSpec spec{name, "Energy audit (chapter 5): V = kinetic + gravity + virtual springs + actuators", 2, {}};
   if (trace.has("V_j")) spec.panels.push_back({"Lyapunov function V", "V (J)", {{"V_j", "V", false}}});
-  TracePanel rates{"Rate of V against the power the virtual dampers dissipate", "power (W)", {}};
+  // Same sign: with only the virtual dampers taking energy out, dV/dt = −dissipation (eq 5.9).
+  TracePanel rates{"dV/dt against −(virtual damper dissipation)", "power (W)", {}};
   if (trace.has("dVdt_w")) rates.series.push_back({"dVdt_w", "dV/dt", false});
-  if (trace.has("dissipation_w")) rates.series.push_back({"dissipation_w", "damper dissipation", true});
+  if (trace.has("dissipation_w")) rates.series.push_back({kNegativeDissipation, "−dissipation", true});
   if (!rates.series.empty()) spec.panels.push_back(rates);
+  if (trace.has("V_j") && trace.has("E_dissipated_j"))
+    spec.panels.push_back({"residual V(t) − V(0) + ∫dissipation (0: the audit closes)", "energy (J)",
+                           {{kAuditResidual, "residual", false}}});
   TracePanel powers{"Power flows", "power (W)", {}};
   for (const std::string& c : trace.columns)
     if (startsWith(c, "power_")) {
@@ -346,7 +491,7 @@ TraceFigureSpec energyFigureSpec(const TraceTable& trace, const std::string& nam
       powers.series.push_back({c, label, false});
     }
   if (!powers.series.empty()) spec.panels.push_back(powers);
-  spec.columns = std::max<int>(1, static_cast<int>(spec.panels.size()));
+  spec.columns = std::max<int>(1, std::min<int>(2, static_cast<int>(spec.panels.size())));
   return spec;
 }
 
@@ -372,13 +517,61 @@ std::vector<TracePanel> jointPanels(const TraceTable& trace, int columns, const 
 void writeSimulationPlots(const OutputDirectory& out, const TraceTable& trace, const std::vector<TraceFigureSpec>& figures,
                           const std::vector<StickFigureSpec>& sticks) {
   checkTraceShape(trace);
-  for (const TraceFigureSpec& f : figures) checkFigure(trace, f);
-  for (const StickFigureSpec& s : sticks) checkStick(trace, s);
+  // The figures may draw the audit's derived columns; trace.csv keeps what the engine recorded.
+  const TraceTable plotted = withAuditColumns(trace);
+  for (const TraceFigureSpec& f : figures) checkFigure(plotted, f);
+  for (const StickFigureSpec& s : sticks) checkStick(plotted, s);
   writeCsv(out, "trace.csv", trace.columns, trace.rows);
   std::vector<Figure> rendered;
-  for (const TraceFigureSpec& f : figures) rendered.push_back(traceFigure(out, trace, f));
-  for (const StickFigureSpec& s : sticks) rendered.push_back(stickFigure(out, trace, s));
+  for (const TraceFigureSpec& f : figures)
+    for (Figure& g : traceFigures(out, plotted, f)) rendered.push_back(std::move(g));
+  for (const StickFigureSpec& s : sticks) rendered.push_back(stickFigure(out, plotted, s));
   renderFigures(out, rendered);
+}
+
+void writeOverlayFigure(const OutputDirectory& out, const std::string& name, const std::string& title,
+                        const std::vector<LabelledTrace>& runs, const std::vector<std::pair<std::string, std::string>>& columns) {
+  std::vector<std::pair<std::string, std::string>> common;
+  for (const auto& c : columns)
+    if (std::all_of(runs.begin(), runs.end(), [&](const LabelledTrace& r) { return r.trace->has(c.first) && !r.trace->rows.empty(); }))
+      common.push_back(c);
+  if (common.empty() || runs.empty()) throw std::invalid_argument("overlay '" + name + "': no column common to every run");
+  for (const LabelledTrace& r : runs) checkTraceShape(*r.trace);
+  const std::string file = name + ".dat";
+  std::ofstream data(out.file(file));
+  double t_lo = HUGE_VAL, t_hi = -HUGE_VAL;
+  for (const auto& [column, _] : common)
+    for (const LabelledTrace& r : runs) {
+      const std::vector<double> t = r.trace->values(kTime), y = r.trace->values(column);
+      t_lo = std::min(t_lo, t.front()), t_hi = std::max(t_hi, t.back());
+      data << "# " << r.label << ": " << kTime << "," << column << "\n";
+      for (size_t i : plotRowIndices(y, kOverviewPoints)) data << number(t[i]) << "," << number(y[i]) << "\n";
+      data << "\n\n";
+    }
+  if (!data) throw std::runtime_error("cannot write " + out.file(file).string());
+  const int columns_per_row = 2, rows = static_cast<int>((common.size() + 1) / 2);
+  const int width = 1000, height = 235 * rows + 45;
+  const double top = 1.0 - 45.0 / height, cell = top / rows;
+  std::ostringstream g;
+  g << "set grid\nset key top right opaque samplen 3 font ',8'\nset tics font ',8'\n"
+    << "set multiplot layout " << rows << "," << columns_per_row << " rowsfirst title " << quoted(title) << " font ',12'"
+    << " margins " << number(100.0 / width) << "," << number(1.0 - 20.0 / width) << "," << number(0.25 * cell) << ","
+    << number(top - 0.09 * cell) << " spacing " << number(95.0 / width) << "," << number(0.3 * cell) << "\n";
+  size_t block = 0;
+  for (size_t k = 0; k < common.size(); ++k) {
+    const bool lowest = k + columns_per_row >= common.size();
+    g << "set title " << quoted(common[k].first) << "\nset ylabel " << quoted(common[k].second) << "\n"
+      << (lowest ? "set xlabel \"t (s)\"\n" : "unset xlabel\n") << "set xrange [" << number(t_lo) << ":" << number(t_hi)
+      << "]\nset offsets 0, 0, graph 0.3, 0\nplot ";
+    for (size_t i = 0; i < runs.size(); ++i)
+      g << (i ? ", \\\n     " : "") << quoted(file) << " index " << block++ << " using 1:2 with lines lw 1.2 lc rgb '"
+        << (i == 0 ? colour(0) : dashedColour(i - 1)) << "' dt " << (i == 0 ? "1" : "2") << " title " << quoted(runs[i].label);
+    g << "\n";
+  }
+  g << "unset multiplot\n";
+  Figure f{name, {}, g.str()};
+  f.width_px = width, f.height_px = height;
+  renderFigures(out, {f});
 }
 
 }  // namespace vmc

@@ -5,52 +5,18 @@
 //  - elapsed-time stick figures (Figure 9-5): the robot drawn every snapshot period where it is in
 //    the world, with the paths of the feet and the body and the ground line;
 //  - the chapter 5 Lyapunov energy audit.
-// The plots read only the trace contract of simulation/trace.hpp (column names and units).
+// The plots read only the trace contract of simulation/trace.hpp (column names and units); the
+// figures are described as data by simulation/figure_specs.hpp.
 
 #include <cstddef>
 #include <string>
 #include <vector>
 
 #include "reports/output_directory.hpp"
+#include "simulation/figure_specs.hpp"
 #include "simulation/trace.hpp"
 
 namespace vmc {
-
-struct TraceSeries {
-  std::string column, label;
-  bool dashed = false;  ///< set points and desired values, as the thesis dots them
-};
-
-/// One cell of the grid; a panel without series is left blank (to place a lone panel in a row).
-struct TracePanel {
-  std::string title, ylabel;
-  std::vector<TraceSeries> series;
-};
-
-/// Panels fill the grid row by row, `columns` to a row, all against column "t_s".
-struct TraceFigureSpec {
-  std::string name;   ///< file stem: NAME.gp, NAME.png, NAME.svg, data in NAME.dat
-  std::string title;
-  int columns = 3;
-  std::vector<TracePanel> panels;
-};
-
-/// A polyline through named points; point P is read from columns "P_x_m" and "P_z_m".
-struct StickChain {
-  std::vector<std::string> points;
-  bool dashed = false;  ///< the thesis dots the left leg and draws the right one solid
-  std::string label;
-};
-
-struct StickFigureSpec {
-  std::string name;  ///< file stem; data in NAME_snapshots.dat and NAME_paths.dat
-  std::vector<StickChain> chains;
-  double snapshot_period_s = 0.5;
-  std::vector<std::string> traced_paths;  ///< points whose whole path is drawn (feet tips, body centre)
-  /// Empty: flat ground at z = 0. Otherwise a column with the ground height (m) beneath the first
-  /// traced point, drawn against that point's x.
-  std::string ground_column_or_empty;
-};
 
 /// At most this many points of one series go to a plot; trace.csv keeps every row.
 constexpr std::size_t kMaxPlotPoints = 5000;
@@ -63,8 +29,14 @@ std::vector<std::size_t> plotRowIndices(const std::vector<double>& values, std::
 /// every period after it.
 std::size_t snapshotCount(double duration_s, double period_s);
 
-/// The chapter 5 audit from whichever of V_j, dVdt_w, dissipation_w and power_* the trace has; no
-/// panels when it has none of them.
+/// Columns the energy figure derives from the trace (withAuditColumns adds them when their sources
+/// are there): −dissipation_w, to compare with dV/dt at the same sign, and the audit's residual
+/// V(t) − V(0) + E_dissipated(t) − E_dissipated(0) (J), zero when dV/dt = −dissipation (eq 5.9).
+inline const std::string kNegativeDissipation = "neg_dissipation_w", kAuditResidual = "audit_residual_j";
+TraceTable withAuditColumns(const TraceTable& trace);
+
+/// The chapter 5 audit from whichever of V_j, dVdt_w, dissipation_w, E_dissipated_j and power_*
+/// the trace has; no panels when it has none of them.
 TraceFigureSpec energyFigureSpec(const TraceTable& trace, const std::string& name = "energy");
 
 /// The bottom rows of Figure 9-6, one row per actuated joint (a column q_<joint> with tau_d_<joint>
@@ -74,9 +46,23 @@ TraceFigureSpec energyFigureSpec(const TraceTable& trace, const std::string& nam
 std::vector<TracePanel> jointPanels(const TraceTable& trace, int columns, const std::string& setpoint_prefix = "q_set_");
 
 /// Writes trace.csv (every row and column), the decimated data each figure needs, and renders every
-/// figure as NAME.png, NAME.svg and NAME.gp. Throws std::invalid_argument naming the column and the
+/// figure as NAME.png, NAME.svg and NAME.gp. A trace longer than 20 s shows its last 10 s in NAME
+/// and the whole run, decimated, in NAME_overview. A panel whose range the first moments of the
+/// run would stretch more than threefold is scaled to the rest, and its title says what was clipped. Throws std::invalid_argument naming the column and the
 /// figure when a spec names a column the trace lacks; all specs are checked before anything is written.
 void writeSimulationPlots(const OutputDirectory& out, const TraceTable& trace, const std::vector<TraceFigureSpec>& figures,
                           const std::vector<StickFigureSpec>& sticks);
+
+/// One run of an overlay.
+struct LabelledTrace {
+  std::string label;  ///< "cvode", "mujoco"
+  const TraceTable* trace;
+};
+
+/// One panel per (column, y label) present in every run, each run in its own colour, over the
+/// whole duration: the key curves of two engines on one figure. Data in NAME.dat. Throws
+/// std::invalid_argument when no column is common to all runs.
+void writeOverlayFigure(const OutputDirectory& out, const std::string& name, const std::string& title,
+                        const std::vector<LabelledTrace>& runs, const std::vector<std::pair<std::string, std::string>>& columns);
 
 }  // namespace vmc

@@ -1,5 +1,6 @@
 #include "reports/simulation_report.hpp"
 
+#include <cmath>
 #include <fstream>
 #include <iomanip>
 
@@ -17,6 +18,7 @@ nlohmann::json simulationJson(const ScenarioRun& run, const SimulationReportCont
   for (const auto& [name, value] : run.evaluation.metrics) metrics[name] = jsonNumber(value);
   if (metrics.contains("steps") && metrics["steps"].is_number()) metrics["steps"] = static_cast<long>(metrics["steps"].get<double>());
   const IntegratorStats& s = run.sim.stats;
+  nlohmann::json audit = energyAuditJson(run.sim.trace);
   long touchdowns = 0;
   for (const auto& e : run.sim.events) touchdowns += e.touchdown;
   return {{"scenario", run.scenario},
@@ -39,7 +41,20 @@ nlohmann::json simulationJson(const ScenarioRun& run, const SimulationReportCont
             {"error_test_failures", s.error_test_failures},
             {"nonlinear_failures", s.nonlinear_failures},
             {"restarts", s.restarts}}},
-          {"contact_events", {{"touchdowns", touchdowns}, {"liftoffs", static_cast<long>(run.sim.events.size()) - touchdowns}}}};
+          {"contact_events", {{"touchdowns", touchdowns}, {"liftoffs", static_cast<long>(run.sim.events.size()) - touchdowns}}},
+          {"energy_audit", audit}};
+}
+
+nlohmann::json energyAuditJson(const TraceTable& trace) {
+  if (trace.rows.empty() || !trace.has("V_j") || !trace.has("E_dissipated_j")) return nullptr;
+  const TraceTable t = withAuditColumns(trace);
+  const int v = t.column("V_j"), e = t.column("E_dissipated_j"), residual = t.column(kAuditResidual);
+  double worst = 0.0;
+  for (const auto& row : t.rows)
+    if (std::isfinite(row[residual])) worst = std::max(worst, std::abs(row[residual]));
+  return {{"V0_j", jsonNumber(t.rows.front()[v])},
+          {"dissipated_j", jsonNumber(t.rows.back()[e] - t.rows.front()[e])},
+          {"residual_max_j", jsonNumber(worst)}};
 }
 
 void printSimulationSummary(std::ostream& out, const ScenarioRun& run, const SimulationReportContext& ctx) {
@@ -93,7 +108,22 @@ TraceTable firstSeconds(const TraceTable& t, double seconds) {
 }
 }  // namespace
 
-void writeSimulationOutput(const OutputDirectory& out, const ScenarioRun& run, const nlohmann::json& summary) {
+namespace {
+/// The curves two engines are compared on: body height, pitch, x and speed, and every actuated joint.
+std::vector<std::pair<std::string, std::string>> overlayColumns(const TraceTable& trace) {
+  std::vector<std::pair<std::string, std::string>> c = {{"q_root_z", "height z (m)"},
+                                                        {"q_root_pitch", "pitch θ (rad)"},
+                                                        {"q_root_x", "x (m)"},
+                                                        {"speed_m_s", "speed (m/s)"}};
+  for (const std::string& col : trace.columns)
+    if (col.rfind("q_", 0) == 0 && col.rfind("q_set_", 0) != 0 && trace.has("tau_" + col.substr(2)))
+      c.push_back({col, "angle (rad)"});
+  return c;
+}
+}  // namespace
+
+void writeSimulationOutput(const OutputDirectory& out, const ScenarioRun& run, const nlohmann::json& summary,
+                           const ScenarioRun* second) {
   const TraceTable& trace = run.sim.trace;
   std::vector<TraceFigureSpec> figures = run.figures;
   const TraceFigureSpec energy = energyFigureSpec(trace);
@@ -105,6 +135,13 @@ void writeSimulationOutput(const OutputDirectory& out, const ScenarioRun& run, c
     writeSimulationPlots(out, trace, figures, {});
   } else {
     writeCsv(out, "trace.csv", trace.columns, trace.rows);  // too short to plot, still the evidence
+  }
+  if (second) {
+    // --engine both: the second engine's whole trace beside the first's, and the key curves overlaid.
+    writeCsv(out, "trace_mujoco.csv", second->sim.trace.columns, second->sim.trace.rows);
+    if (trace.rows.size() >= 2 && second->sim.trace.rows.size() >= 2)
+      writeOverlayFigure(out, "engines", run.scenario + ": CVODE (solid) and MuJoCo's own stepping (dashed)",
+                         {{"cvode", &trace}, {"mujoco", &second->sim.trace}}, overlayColumns(trace));
   }
   std::ofstream(out.file("summary.json")) << summary.dump(2) << "\n";
   if (!run.sim.complete)

@@ -27,8 +27,14 @@ void printSimulationSummary(std::ostream& out, const ScenarioRun& run, const Sim
 nlohmann::json engineComparisonJson(const ScenarioRun& cvode, const ScenarioRun& mujoco);
 void printEngineComparison(std::ostream& out, const ScenarioRun& cvode, const ScenarioRun& mujoco);
 
+/// {"V0_j", "dissipated_j", "residual_max_j"}: V at the start, the energy the virtual dampers took
+/// out, and the largest |V(t) − V(0) + ∫dissipation| (the audit's residual); null without V_j.
+nlohmann::json energyAuditJson(const TraceTable& trace);
+
 /// trace.csv, the scenario's figures, the energy audit figure, the stick figure (over at most the
 /// first 8 s, so a long walk stays readable), summary.json, and INCOMPLETE when the run failed.
-void writeSimulationOutput(const OutputDirectory& out, const ScenarioRun& run, const nlohmann::json& summary);
+/// With a second run (--engine both: MuJoCo's), also trace_mujoco.csv and the overlay `engines`.
+void writeSimulationOutput(const OutputDirectory& out, const ScenarioRun& run, const nlohmann::json& summary,
+                           const ScenarioRun* second = nullptr);
 
 }  // namespace vmc

@@ -190,7 +190,19 @@ double constraintCallback(const std::vector<double>& x, std::vector<double>&, vo
   return c.ctx->evaluator->violation(c.index, p.constraint_values.empty() ? NAN : p.constraint_values[c.index]);
 }
 
-void runStart(const TuneSpec& spec, const Evaluator& evaluator, SharedLog& log, std::vector<double> x0, unsigned seed) {
+std::string stopReason(nlopt::result r) {
+  switch (r) {
+    case nlopt::SUCCESS: return "success";
+    case nlopt::STOPVAL_REACHED: return "stopval reached";
+    case nlopt::FTOL_REACHED: return "ftol_rel reached";
+    case nlopt::XTOL_REACHED: return "xtol_rel reached";
+    case nlopt::MAXEVAL_REACHED: return "max_evaluations reached";
+    case nlopt::MAXTIME_REACHED: return "max time reached";
+    default: return "stopped (" + std::to_string(static_cast<int>(r)) + ")";
+  }
+}
+
+std::string runStart(const TuneSpec& spec, const Evaluator& evaluator, SharedLog& log, std::vector<double> x0, unsigned seed) {
   nlopt::srand(seed);  // NLopt's generator is thread-local
   const unsigned n = static_cast<unsigned>(spec.variables.size());
   nlopt::opt opt(algorithmOf(spec.algorithm), n);
@@ -212,9 +224,11 @@ void runStart(const TuneSpec& spec, const Evaluator& evaluator, SharedLog& log, 
   opt.set_maxeval(spec.max_evaluations);
   double f = 0.0;
   try {
-    opt.optimize(x0, f);
+    return stopReason(opt.optimize(x0, f));
   } catch (const nlopt::roundoff_limited&) {  // the best point found so far is kept by the log
+    return "roundoff limited";
   } catch (const nlopt::forced_stop&) {
+    return "forced stop";
   }
 }
 
@@ -234,8 +248,10 @@ TuneResult tune(const TuneSpec& spec, int threads) {
     starts.push_back(x);
   }
   // The starts go through the sweeps' executor; each thread seeds NLopt's thread-local generator.
-  runParallel(starts.size(), threads, [&](size_t k) { runStart(spec, evaluator, log, starts[k], spec.seed + 7919u * k); });
+  std::vector<std::string> reasons(starts.size());
+  runParallel(starts.size(), threads, [&](size_t k) { reasons[k] = runStart(spec, evaluator, log, starts[k], spec.seed + 7919u * k); });
   TuneResult r;
+  r.stop_reasons = reasons;
   r.evaluations = log.evaluations;
   r.start = evaluator.evaluate(given);
   r.history = log.history;

@@ -72,6 +72,7 @@ struct TuneResult {
   int evaluations = 0;
   TunePoint start, best;
   std::vector<std::pair<int, double>> history;  ///< (evaluation, best feasible objective so far), in order
+  std::vector<std::string> stop_reasons;  ///< why NLopt stopped, one per start in start order ("xtol_rel reached")
 };
 
 TuneResult tune(const TuneSpec& spec, int threads);

@@ -252,13 +252,13 @@ std::vector<TracePanel> topPositionRow() {
 std::vector<TracePanel> torqueRow(bool with_toe_window) {
   std::vector<TraceSeries> toe = {{"tau_d_toe", "desired", true}, {"tau_toe", "applied"}};
   if (with_toe_window) toe.push_back({"tau_toe_vm_n_m", "eq 3.24 before the toe window", true});
-  return {panel("toe torque", "tau_t (N m)", toe),
-          panel("ankle torque", "tau_a (N m)", {{"tau_d_ankle", "desired", true}, {"tau_ankle", "applied"}})};
+  return {panel("toe torque", "τ_t (N m)", toe),
+          panel("ankle torque", "τ_a (N m)", {{"tau_d_ankle", "desired", true}, {"tau_ankle", "applied"}})};
 }
 
 std::vector<TracePanel> contactRow(bool with_toe_switch) {
   std::vector<TraceSeries> heights = {{"heel_gap_m", "heel"}, {"toe_tip_gap_m", "toe tip"}, {"ball_gap_m", "ball"}};
-  std::vector<TraceSeries> power = {{"toe_power_w", "toe tau_t theta_t'"}};
+  std::vector<TraceSeries> power = {{"toe_power_w", "toe τ_t θ̇_t"}};
   if (with_toe_switch) power.push_back({"toe_actuated", "toe actuated (0/1)", true});
   return {panel("heights above the ground", "gap (m)", heights), panel("toe joint power (< 0: negative work)", "P (W)", power)};
 }
@@ -405,8 +405,8 @@ class FootIkScenario : public Scenario {
     s.evaluate = [start](const SimulationResult& r) { return evaluate(r, start); };
     s.figures = {grid("foot_ik", "Chapter 4: blind inverse kinematics on the same task lifts the toes",
                       {topPositionRow(),
-                       {panel("toe angle", "theta_t (rad)", {{"q_toe", "theta_t"}, {"q_set_toe", "IK set point", true}}),
-                        panel("ankle angle", "theta_a (rad)", {{"q_ankle", "theta_a"}, {"q_set_ankle", "IK set point", true}})},
+                       {panel("toe angle", "θ_t (rad)", {{"q_toe", "θ_t"}, {"q_set_toe", "IK set point", true}}),
+                        panel("ankle angle", "θ_a (rad)", {{"q_ankle", "θ_a"}, {"q_set_ankle", "IK set point", true}})},
                        torqueRow(false), contactRow(false)})};
     s.sticks = {footStick("foot_ik_stick")};
     return s;

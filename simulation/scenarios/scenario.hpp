@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
-#include "plots/simulation_plots.hpp"
 #include "simulation/controllers/controller.hpp"
 #include "simulation/engine/robot_system.hpp"
 #include "simulation/engine/simulator.hpp"
+#include "simulation/figure_specs.hpp"
 
 namespace vmc {
 

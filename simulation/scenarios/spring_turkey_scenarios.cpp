@@ -191,8 +191,8 @@ class KneeBends : public Scenario {
                     std::vector<TracePanel> p = {
                         {"body x from the feet's midpoint", "x (m)", {{"x_set_m", "set point", true}, {"x_m", "x", false}}},
                         {"body height", "z (m)", {{"z_set_m", "set point", true}, {"z_m", "z", false}}},
-                        {"pitch", "theta (rad)", {{"pitch_set_rad", "set point", true}, {"q_root_pitch", "theta", false}}},
-                        {"virtual forces", "force (N, N m)", {{"F_x_n", "F_x", false}, {"F_z_n", "F_z", false}, {"F_theta_n_m", "F_theta", false}}}};
+                        {"pitch", "θ (rad)", {{"pitch_set_rad", "set point", true}, {"q_root_pitch", "θ", false}}},
+                        {"virtual forces", "force (N, N m)", {{"F_x_n", "F_x", false}, {"F_z_n", "F_z", false}, {"F_theta_n_m", "F_θ", false}}}};
                     for (auto& l : legPanels()) p.push_back(l);
                     return p;
                   }()}};
@@ -321,16 +321,28 @@ WalkStats walkStats(const TraceTable& t, double nominal_height, int steady_after
   return w;
 }
 
+/// Table 9.1's states by name, for the state-machine panel's axis.
+std::vector<std::pair<int, std::string>> walkStateNames() {
+  return {{static_cast<int>(WalkState::kDoubleSupport), "double support"},
+          {static_cast<int>(WalkState::kLeftSupport), "left support"},
+          {static_cast<int>(WalkState::kLeftSupport2), "left support 2"},
+          {static_cast<int>(WalkState::kRightSupport), "right support"},
+          {static_cast<int>(WalkState::kRightSupport2), "right support 2"}};
+}
+
 std::vector<TraceFigureSpec> walkingFigures(const std::string& name, const std::string& title, bool speed_control) {
+  // Speed as the mass centre's, averaged over about one step (0.5-0.7 s here): the raw kinematic
+  // estimate spikes at every impact.
+  const double step_s = 0.6;
   std::vector<TracePanel> p = {
       {"body x", "x (m)", {{"q_root_x", "x", false}}},
       {"body height", "z (m)", {{"z_set_m", "set point", true}, {"q_root_z", "z", false}}},
-      {"pitch", "theta (rad)", {{"pitch_set_rad", "set point", true}, {"q_root_pitch", "theta", false}}},
-      {"virtual forces", "force (N, N m)", {{"F_x_n", "F_x", false}, {"F_z_n", "F_z", false}, {"F_theta_n_m", "F_theta", false}}},
-      {"state machine (1 DS, 2 LS, 3 LS2, 4 RS, 5 RS2)", "state", {{"state", "state", false}}},
-      {"speed", "v (m/s)", {{"speed_m_s", "estimate (kinematics)", false}}}};
+      {"pitch", "θ (rad)", {{"pitch_set_rad", "set point", true}, {"q_root_pitch", "θ", false}}},
+      {"virtual forces", "force (N, N m)", {{"F_x_n", "F_x", false}, {"F_z_n", "F_z", false}, {"F_theta_n_m", "F_θ", false}}},
+      {"state machine (Table 9.1)", "", {{"state", "state", false}}, walkStateNames()},
+      {"speed, mean over 0.6 s (about a step)", "v (m/s)", {{"speed_m_s", "mass centre", false, step_s}}}};
   if (speed_control)
-    p.back().series = {{"speed_m_s", "mass centre (kinematics)", false},
+    p.back().series = {{"speed_m_s", "mass centre, mean over 0.6 s", false, step_s},
                        {"target_speed_m_s", "damper frame", true},
                        {"step_speed_m_s", "per step (odometry)", true}};
   for (const std::string& j : springTurkeyJoints()) {
