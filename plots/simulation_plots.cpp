@@ -204,7 +204,12 @@ std::string panelScript(const TraceTable& trace, const TracePanel& p, bool time_
   const ClippedRange clip = transientClip(trace, p, view.t_from_s);
   std::string title = p.title;
   if (clip.clipped)
-    title += " (start clipped: " + number(std::round(clip.peak * 100.0) / 100.0) + " at t = " + number(clip.peak_t_s) + " s)";
+    title += " (clipped: " + [&] {
+      std::ostringstream v;
+      v.precision(3);
+      v << clip.peak;
+      return v.str();
+    }() + " at t = " + number(std::round(clip.peak_t_s * 1000.0) / 1000.0) + " s)";
   std::ostringstream g;
   g << "set title " << quoted(title) << "\nset ylabel " << quoted(p.ylabel) << "\n"
     << (time_label ? "set xlabel \"t (s)\"\n" : "unset xlabel\n") << "set xrange " << t_range << "\n";
@@ -241,12 +246,14 @@ std::string panelScript(const TraceTable& trace, const TracePanel& p, bool time_
   return g.str() + "\n";
 }
 
-/// Characters of the longest state name a panel shows as y tics (they need a wider left margin).
-size_t longestStateName(const TraceFigureSpec& spec) {
-  size_t n = 0;
-  for (const TracePanel& p : spec.panels)
-    for (const auto& [_, name] : p.state_names) n = std::max(n, name.size());
-  return n;
+/// Characters of the longest state name shown as y tics in the first grid column, and in any
+/// other column (they need a wider left margin, or a wider gap between the columns).
+std::pair<size_t, size_t> longestStateNames(const TraceFigureSpec& spec) {
+  size_t first = 0, other = 0;
+  for (size_t i = 0; i < spec.panels.size(); ++i)
+    for (const auto& [_, name] : spec.panels[i].state_names)
+      (i % spec.columns == 0 ? first : other) = std::max(i % spec.columns == 0 ? first : other, name.size());
+  return {first, other};
 }
 
 int gridRows(const TraceFigureSpec& spec) {
@@ -263,8 +270,8 @@ Figure traceFigure(const OutputDirectory& out, const TraceTable& trace, const Tr
   const int width = std::max(1000, 420 * spec.columns), height = 235 * rows + 45;
   // Fixed margins and spacing keep the panels of one column aligned whatever their tic labels are;
   // in pixels, so that the y labels are never clipped (state names need more).
-  const double names_px = 6.5 * static_cast<double>(longestStateName(spec));
-  const double left = (100.0 + names_px) / width, gap = (95.0 + names_px) / width;
+  const auto [first_names, other_names] = longestStateNames(spec);
+  const double left = (100.0 + 6.5 * first_names) / width, gap = (95.0 + 6.5 * other_names) / width;
   const double top = 1.0 - 45.0 / height, cell = top / rows;
   std::ostringstream g;
   g << "set grid\nset key top right opaque samplen 3 font ',8'\nset tics font ',8'\n"
@@ -476,12 +483,12 @@ TraceFigureSpec energyFigureSpec(const TraceTable& trace, const std::string& nam
   TraceFigureSpec spec{name, "Energy audit (chapter 5): V = kinetic + gravity + virtual springs + actuators", 2, {}};
   if (trace.has("V_j")) spec.panels.push_back({"Lyapunov function V", "V (J)", {{"V_j", "V", false}}});
   // Same sign: with only the virtual dampers taking energy out, dV/dt = −dissipation (eq 5.9).
-  TracePanel rates{"dV/dt against −(virtual damper dissipation)", "power (W)", {}};
+  TracePanel rates{"dV/dt and −dissipation", "power (W)", {}};
   if (trace.has("dVdt_w")) rates.series.push_back({"dVdt_w", "dV/dt", false});
   if (trace.has("dissipation_w")) rates.series.push_back({kNegativeDissipation, "−dissipation", true});
   if (!rates.series.empty()) spec.panels.push_back(rates);
   if (trace.has("V_j") && trace.has("E_dissipated_j"))
-    spec.panels.push_back({"residual V(t) − V(0) + ∫dissipation (0: the audit closes)", "energy (J)",
+    spec.panels.push_back({"residual V(t) − V(0) + ∫dissipation", "energy (J)",
                            {{kAuditResidual, "residual", false}}});
   TracePanel powers{"Power flows", "power (W)", {}};
   for (const std::string& c : trace.columns)
@@ -548,6 +555,7 @@ void writeOverlayFigure(const OutputDirectory& out, const std::string& name, con
       for (size_t i : plotRowIndices(y, kOverviewPoints)) data << number(t[i]) << "," << number(y[i]) << "\n";
       data << "\n\n";
     }
+  data.close();  // gnuplot reads it below
   if (!data) throw std::runtime_error("cannot write " + out.file(file).string());
   const int columns_per_row = 2, rows = static_cast<int>((common.size() + 1) / 2);
   const int width = 1000, height = 235 * rows + 45;

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -238,6 +239,104 @@ TEST_F(SimulationPlotsTest, LargeTracePlotsDecimatedButKeepsEveryRowInCsv) {
   ASSERT_EQ(blocks.size(), 2u);
   for (size_t n : blocks) EXPECT_LE(n, kMaxPlotPoints);
   EXPECT_TRUE(fs::exists(target_ / "large.png"));
+}
+
+}  // namespace
+}  // namespace vmc
+
+namespace vmc {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string slurpFile(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path scratchFolder(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("vmc_sim_plots2_" + std::to_string(getpid()) + "_" + name);
+  fs::remove_all(p);
+  return p;
+}
+
+TEST(TraceFigures, LongRunShowsItsLastTenSecondsAndADecimatedOverview) {
+  TraceTable trace{{"t_s", "x_m", "state"}, {}};
+  for (int k = 0; k <= 70000; ++k) trace.rows.push_back({0.001 * k, std::sin(0.001 * k), static_cast<double>(1 + k / 700 % 2)});
+  TraceFigureSpec spec{"walk", "70 s", 2, {{"x", "x (m)", {{"x_m", "x", false}}}, {"state", "", {{"state", "state", false}}}}};
+  spec.panels[1].state_names = {{1, "double support"}, {2, "left support"}};
+  const fs::path dir = scratchFolder("long");
+  {
+    OutputDirectory out(dir);
+    writeSimulationPlots(out, trace, {spec}, {});
+    out.commit();
+  }
+  const std::string main = slurpFile(dir / "walk.gp"), overview = slurpFile(dir / "walk_overview.gp");
+  EXPECT_NE(main.find("set xrange [60:70]"), std::string::npos);
+  EXPECT_NE(overview.find("set xrange [0:70]"), std::string::npos);
+  EXPECT_NE(main.find("set ytics (\"double support\" 1, \"left support\" 2)"), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir / "walk_overview.svg"));
+  fs::remove_all(dir);
+}
+
+TEST(TraceFigures, DesiredAndActualHaveDifferentColoursAndAStartSpikeIsClipped) {
+  TraceTable trace{{"t_s", "tau_d_knee", "tau_knee"}, {}};
+  for (int k = 0; k <= 6000; ++k) {
+    const double t = 0.001 * k;
+    trace.rows.push_back({t, (k < 20 ? -1200.0 : 0.0) + std::sin(t), std::sin(t - 0.01)});
+  }
+  TraceFigureSpec spec{"knee", "knee", 1, {{"knee torque", "τ (N m)", {{"tau_d_knee", "desired", true}, {"tau_knee", "actual", false}}}}};
+  const fs::path dir = scratchFolder("colours");
+  {
+    OutputDirectory out(dir);
+    writeSimulationPlots(out, trace, {spec}, {});
+    out.commit();
+  }
+  const std::string gp = slurpFile(dir / "knee.gp");
+  const size_t desired = gp.find("title \"desired\""), actual = gp.find("title \"actual\"");
+  ASSERT_NE(desired, std::string::npos);
+  ASSERT_NE(actual, std::string::npos);
+  const auto colourBefore = [&](size_t at) { const size_t c = gp.rfind("lc rgb '", at); return gp.substr(c + 8, 7); };
+  EXPECT_NE(colourBefore(desired), colourBefore(actual));
+  EXPECT_NE(gp.find("(clipped: -1.2e+03 at t = 0 s)"), std::string::npos) << gp;
+  fs::remove_all(dir);
+}
+
+TEST(EnergyFigure, ComparesDVdtWithMinusDissipationAndDrawsTheResidual) {
+  // V falls exactly as the dampers dissipate: the residual is zero to round-off.
+  TraceTable trace{{"t_s", "V_j", "dVdt_w", "dissipation_w", "E_dissipated_j"}, {}};
+  for (int k = 0; k <= 1000; ++k) {
+    const double t = 0.001 * k;
+    trace.rows.push_back({t, 10.0 * std::exp(-t), -10.0 * std::exp(-t), 10.0 * std::exp(-t), 10.0 - 10.0 * std::exp(-t)});
+  }
+  const TraceFigureSpec spec = energyFigureSpec(trace);
+  ASSERT_EQ(spec.panels.size(), 3u);
+  EXPECT_EQ(spec.panels[1].series.at(1).column, kNegativeDissipation);
+  EXPECT_EQ(spec.panels[2].series.at(0).column, kAuditResidual);
+  const TraceTable t = withAuditColumns(trace);
+  for (const auto& row : t.rows) {
+    EXPECT_NEAR(row[t.column(kNegativeDissipation)], row[t.column("dVdt_w")], 1e-12);
+    EXPECT_NEAR(row[t.column(kAuditResidual)], 0.0, 1e-12);
+  }
+  EXPECT_EQ(trace.columns.size(), 5u);  // the recorded trace is not changed
+}
+
+TEST(OverlayFigure, DrawsEveryRunOfEachCommonColumn) {
+  TraceTable a{{"t_s", "q_root_z", "only_a"}, {{0, 0.5, 1}, {1, 0.51, 1}}};
+  TraceTable b{{"t_s", "q_root_z"}, {{0, 0.5}, {0.5, 0.49}, {1, 0.52}}};
+  const fs::path dir = scratchFolder("overlay");
+  {
+    OutputDirectory out(dir);
+    writeOverlayFigure(out, "engines", "two engines", {{"cvode", &a}, {"mujoco", &b}}, {{"q_root_z", "z (m)"}, {"only_a", "?"}});
+    out.commit();
+  }
+  const std::string gp = slurpFile(dir / "engines.gp");
+  EXPECT_NE(gp.find("title \"cvode\""), std::string::npos);
+  EXPECT_NE(gp.find("title \"mujoco\""), std::string::npos);
+  EXPECT_EQ(gp.find("only_a"), std::string::npos);  // not in every run
+  fs::remove_all(dir);
 }
 
 }  // namespace
