@@ -15,6 +15,7 @@ packages=(
   libnlopt-cxx-dev              # gain tuning
   libsundials-dev               # CVODE: the simulations' integrator
   libmujoco-dev                 # rigid-body dynamics behind the simulations (MJCF models)
+  chromium                      # vmc report --pdf, and the test that opens the HTML report headless
 )
 
 missing=()

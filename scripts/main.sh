@@ -26,7 +26,12 @@ for scenario in foot-vmc foot-ik knee-bends stupid-walking walking; do
 done
 echo "== vmc sim stupid-walking --engine both (MuJoCo's own stepping as a second opinion)"
 build/vmc sim stupid-walking --engine both --out results/sim/stupid-walking-both-engines || status=1
+echo "== vmc report: one self-contained HTML page of the runs above"
+build/vmc report "$out/analyze-wv5" "$out/analyze-wv10" "$out/analyze-wv25" "$out/locus-wv" \
+  results/sim/foot-vmc results/sim/foot-ik results/sim/knee-bends results/sim/stupid-walking results/sim/walking \
+  results/sim/stupid-walking-both-engines --out results/report.html
 echo
+echo "main: the report of every run is $(pwd)/results/report.html"
 echo "main: simulation traces, figures and summaries are in $(pwd)/results/sim"
 echo "main: saturation plot in $(pwd)/results/saturation-single-leg"
 echo "main: results and plots (CSV, PNG, SVG, gnuplot scripts) are in $(pwd)/$out"

@@ -44,3 +44,16 @@ target_compile_definitions(vmc_sweep_cli_tests PRIVATE VMC_BINARY="$<TARGET_FILE
                                                         VMC_MPIRUN="${VMC_MPIRUN_EXECUTABLE}")
 add_dependencies(vmc_sweep_cli_tests vmc)
 gtest_discover_tests(vmc_sweep_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# The HTML report opened in headless Chromium (Debian's chromium, installed by scripts/install-deps.sh).
+find_program(VMC_CHROMIUM_EXECUTABLE NAMES chromium chromium-browser)
+if(NOT VMC_CHROMIUM_EXECUTABLE)
+  set(VMC_CHROMIUM_EXECUTABLE "")
+endif()
+add_executable(vmc_report_browser_tests report_browser/report_browser_test.cpp)
+target_link_libraries(vmc_report_browser_tests PRIVATE GTest::gtest_main)
+target_compile_definitions(vmc_report_browser_tests PRIVATE VMC_BINARY="$<TARGET_FILE:vmc>" VMC_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                                             VMC_CHROMIUM="${VMC_CHROMIUM_EXECUTABLE}"
+                                                             VMC_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+add_dependencies(vmc_report_browser_tests vmc)
+gtest_discover_tests(vmc_report_browser_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

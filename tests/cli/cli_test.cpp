@@ -1,11 +1,13 @@
 // End-to-end tests of the vmc binary: the JSON contract, exit codes, one-line errors, and that
 // failed runs leave no output folder behind.
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -246,6 +248,80 @@ TEST(TuneCommand, JsonContract) {
   EXPECT_GT(fs::file_size(out / "convergence.png"), 0u);
   EXPECT_GT(fs::file_size(out / "history.csv"), 0u);
   fs::remove_all(out);
+}
+
+}  // namespace
+
+namespace {
+
+using namespace cli_test;
+
+std::string readText(const fs::path& p) {
+  std::ifstream in(p);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+size_t occurrences(const std::string& text, const std::string& what) {
+  size_t n = 0;
+  for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+TEST(ReportCommand, OnePageFromAnalyzeLocusAndTuneFolders) {
+  const fs::path a = scratch("rep-analyze"), l = scratch("rep-locus"), t = scratch("rep-tune"), html = scratch("rep.html");
+  ASSERT_EQ(vmc("analyze --wv 25 --out " + a.string()).exit_code, 0);
+  ASSERT_EQ(vmc("locus --out " + l.string()).exit_code, 0);
+  ASSERT_EQ(vmc("tune " + std::string(VMC_SOURCE_DIR) + "/configs/tune-wv-small-gain.toml -j 1 --out " + t.string()).exit_code, 0);
+  const CommandResult r = vmc("report " + a.string() + " " + l.string() + " " + t.string() + " --out " + html.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string page = readText(html);
+  EXPECT_EQ(occurrences(page, "<svg"), 8u + 1u + 1u);  // 7 analysis figures + composite, root locus, convergence
+  EXPECT_EQ(page.find("<script"), std::string::npos);
+  EXPECT_EQ(page.find("<link"), std::string::npos);
+  EXPECT_EQ(page.find("src="), std::string::npos);
+  // Network addresses appear only as the SVG namespaces.
+  EXPECT_EQ(occurrences(page, "http"), occurrences(page, "xmlns=\"http") + occurrences(page, "xmlns:xlink=\"http"));
+  EXPECT_NE(page.find("Reproduce with <code>vmc analyze --wv 25 --out"), std::string::npos);
+  EXPECT_NE(page.find("margin min 1/(σ_max[T] σ_max[E])"), std::string::npos);
+  EXPECT_NE(page.find("A pole crosses the imaginary axis at ω_v = 39.75887"), std::string::npos);
+  EXPECT_NE(page.find("Stop reason"), std::string::npos);
+  EXPECT_NE(page.find("active (at its bound)"), std::string::npos);  // small_gain_margin >= 1 at the optimum
+  EXPECT_NE(page.find("rad/s"), std::string::npos);
+  // Figure ids are prefixed per figure: gnuplot's gpPt0 is defined once per figure, never clashing.
+  EXPECT_EQ(page.find("id='gpPt0'"), std::string::npos);
+  for (const fs::path& p : {a, l, t, html}) fs::remove_all(p);
+}
+
+TEST(ReportCommand, ReportOptionNeedsNoOutFolderAndLeavesNoneBehind) {
+  const fs::path html = scratch("rep-only.html");
+  const CommandResult r = vmc("analyze --report " + html.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(readText(html).find("vmc analyze: "), std::string::npos);
+  for (const auto& e : fs::directory_iterator(fs::temp_directory_path()))
+    EXPECT_EQ(e.path().filename().string().rfind("vmc-analyze-report-", 0), std::string::npos) << e.path();
+  fs::remove(html);
+}
+
+TEST(ReportCommand, BadInputIsOneLineExitTwoAndWritesNothing) {
+  const fs::path html = scratch("rep-bad.html"), mine = scratch("mine.html"), plain = scratch("plain");
+  fs::create_directories(plain);
+  std::ofstream(mine) << "my notes\n";
+  struct Case {
+    std::string args, names;
+  };
+  for (const Case& c : std::vector<Case>{{"report /no/such/folder --out " + html.string(), "/no/such/folder"},
+                                         {"report " + plain.string() + " --out " + html.string(), "not a vmc output folder"},
+                                         {"report " + plain.string() + " --out /no/such/dir/r.html", "--out"},
+                                         {"analyze --report " + mine.string(), "--report"}}) {
+    const CommandResult r = vmc(c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.args << ": " << r.err;
+    EXPECT_NE(r.err.find(c.names), std::string::npos) << c.args << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c.args << ": " << r.err;
+    EXPECT_FALSE(fs::exists(html)) << c.args;
+  }
+  EXPECT_EQ(readText(mine), "my notes\n");  // a file vmc did not write is left alone
+  fs::remove(mine);
+  fs::remove_all(plain);
 }
 
 }  // namespace

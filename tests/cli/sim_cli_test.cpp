@@ -38,6 +38,22 @@ TEST(SimCommand, StupidWalkingJsonFollowsTheContract) {
   EXPECT_TRUE(j["complete"].get<bool>());
 }
 
+TEST(SimCommand, BothEnginesWriteBothTracesAndAnOverlay) {
+  const fs::path out = scratch("both");
+  const CommandResult r = vmc("sim stupid-walking --engine both --control continuous --t-end 2 --out " + out.string());
+  ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.err;
+  for (const char* f : {"trace.csv", "trace_mujoco.csv", "engines.png", "engines.svg", "engines.gp"})
+    EXPECT_TRUE(fs::exists(out / f) && fs::file_size(out / f) > 0) << f;
+  std::ifstream gp(out / "engines.gp");
+  const std::string script((std::istreambuf_iterator<char>(gp)), std::istreambuf_iterator<char>());
+  for (const char* curve : {"\"q_root_z\"", "\"q_root_pitch\"", "\"speed_m_s\"", "\"q_left_knee\"", "title \"mujoco\""})
+    EXPECT_NE(script.find(curve), std::string::npos) << curve;
+  const nlohmann::json j = nlohmann::json::parse(std::ifstream(out / "summary.json"));
+  EXPECT_TRUE(j.contains("comparison"));
+  EXPECT_NE(j["run"]["command"].get<std::string>().find("--engine both"), std::string::npos);
+  fs::remove_all(out);
+}
+
 TEST(SimCommand, MujocoEngineGivesASecondOpinionOnTheSameController) {
   const CommandResult r = vmc("sim stupid-walking --engine mujoco --json");
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
@@ -147,6 +163,25 @@ TEST(SimSweep, MapsWhereStupidWalkingWalks) {
   EXPECT_LE(passes, 24);  // and it is not everywhere: the thesis's "extremely dependent" on parameters
   EXPECT_TRUE(fs::exists(maps / "map_pass.png"));
   EXPECT_TRUE(fs::exists(maps / "map_steps.png"));
+  // The map shows one cell per point, each with that point's own 0/1 (no averaged corners).
+  int cells = 0, passing_cells = 0;
+  {
+    std::ifstream map(maps / "map_pass.csv");
+    for (std::string line; std::getline(map, line);) {
+      if (line.empty() || line[0] == '#') continue;
+      ++cells;
+      passing_cells += line.substr(line.rfind(',') + 1) == "1";
+    }
+  }
+  EXPECT_EQ(cells, 25);
+  EXPECT_EQ(passing_cells, passes);
+  // The README quotes this command's count: the sentence must match what it prints.
+  const std::string summary = "every criterion met (passes where ≥ 0.5): " + std::to_string(passes) + " of 25 points pass";
+  EXPECT_NE(r.err.find(summary), std::string::npos) << r.err;
+  std::ifstream readme(std::string(VMC_SOURCE_DIR) + "/README.md");
+  const std::string text((std::istreambuf_iterator<char>(readme)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find(std::to_string(passes) + " of the 25\npoints pass"), std::string::npos)
+      << "README.md's count of walking points has drifted from the sweep's " << passes;
   fs::remove(csv);
   fs::remove_all(maps);
 }
