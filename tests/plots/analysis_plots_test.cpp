@@ -14,6 +14,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include "plot_test_support.hpp"
+
 #include "analysis/realisability/closed_loop.hpp"
 #include "models/linear/problem_config.hpp"
 
@@ -22,12 +24,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::slurp;
 
 /// The numbers of the first "set yrange [lo:hi]" in a script.
 std::pair<double, double> firstYrange(const std::string& script) {

@@ -11,6 +11,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include "plot_test_support.hpp"
+
 namespace vmc {
 namespace {
 
@@ -249,12 +251,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurpFile(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::slurp;
 
 fs::path scratchFolder(const std::string& name) {
   const fs::path p = fs::temp_directory_path() / ("vmc_sim_plots2_" + std::to_string(getpid()) + "_" + name);
@@ -273,7 +270,7 @@ TEST(TraceFigures, LongRunShowsItsLastTenSecondsAndADecimatedOverview) {
     writeSimulationPlots(out, trace, {spec}, {});
     out.commit();
   }
-  const std::string main = slurpFile(dir / "walk.gp"), overview = slurpFile(dir / "walk_overview.gp");
+  const std::string main = slurp(dir / "walk.gp"), overview = slurp(dir / "walk_overview.gp");
   EXPECT_NE(main.find("set xrange [60:70]"), std::string::npos);
   EXPECT_NE(overview.find("set xrange [0:70]"), std::string::npos);
   EXPECT_NE(main.find("set ytics (\"double support\" 1, \"left support\" 2)"), std::string::npos);
@@ -294,7 +291,7 @@ TEST(TraceFigures, DesiredAndActualHaveDifferentColoursAndAStartSpikeIsClipped) 
     writeSimulationPlots(out, trace, {spec}, {});
     out.commit();
   }
-  const std::string gp = slurpFile(dir / "knee.gp");
+  const std::string gp = slurp(dir / "knee.gp");
   const size_t desired = gp.find("title \"desired\""), actual = gp.find("title \"actual\"");
   ASSERT_NE(desired, std::string::npos);
   ASSERT_NE(actual, std::string::npos);
@@ -332,7 +329,7 @@ TEST(OverlayFigure, DrawsEveryRunOfEachCommonColumn) {
     writeOverlayFigure(out, "engines", "two engines", {{"cvode", &a}, {"mujoco", &b}}, {{"q_root_z", "z (m)"}, {"only_a", "?"}});
     out.commit();
   }
-  const std::string gp = slurpFile(dir / "engines.gp");
+  const std::string gp = slurp(dir / "engines.gp");
   EXPECT_NE(gp.find("title \"cvode\""), std::string::npos);
   EXPECT_NE(gp.find("title \"mujoco\""), std::string::npos);
   EXPECT_EQ(gp.find("only_a"), std::string::npos);  // not in every run

@@ -10,6 +10,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include "plot_test_support.hpp"
+
 #include "plots/sweep_grid.hpp"
 
 namespace vmc {
@@ -17,12 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::slurp;
 
 /// Data lines (not comments, not blank) of a map file, split at commas.
 std::vector<std::vector<double>> dataLines(const fs::path& p) {
