@@ -390,14 +390,18 @@ void printHtmlToPdf(const fs::path& html, const fs::path& pdf) {
   const fs::path target = fs::absolute(pdf);
   if (!fs::is_directory(target.parent_path())) throw ParameterError("--pdf '" + pdf.string() + "'", "its folder does not exist");
   const fs::path tmp = target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()) + ".pdf");
-  // Headless, offline: no sandbox (root in CI), no GPU, no background traffic, no first-run UI.
+  std::string profile = (fs::temp_directory_path() / "vmc-chromium-XXXXXX").string();
+  if (!::mkdtemp(profile.data())) throw std::runtime_error("cannot make a temporary chromium profile");
+  // Headless, offline: no sandbox (root in CI), no GPU, no background traffic, no first-run UI, a
+  // throw-away profile.
   const std::string cmd = "'" + chromium + "' --headless --no-sandbox --disable-gpu --disable-background-networking "
                           "--disable-extensions --disable-sync --no-first-run --no-default-browser-check "
-                          "--user-data-dir=\"$(mktemp -d)\" --no-pdf-header-footer --print-to-pdf='" + tmp.string() +
+                          "--user-data-dir='" + profile + "' --no-pdf-header-footer --print-to-pdf='" + tmp.string() +
                           "' 'file://" + fs::absolute(html).string() + "' >/dev/null 2>&1";
   const int status = std::system(cmd.c_str());
+  std::error_code ignored;
+  fs::remove_all(profile, ignored);
   if (status != 0 || !fs::exists(tmp) || fs::file_size(tmp) == 0) {
-    std::error_code ignored;
     fs::remove(tmp, ignored);
     throw std::runtime_error("chromium could not print " + html.string() + " to PDF");
   }
