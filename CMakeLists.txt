@@ -74,7 +74,8 @@ if(MPI_CXX_FOUND)
   target_compile_definitions(vmc_sweeps PRIVATE VMC_WITH_MPI)
 endif()
 
-# Full nonlinear simulation (issue 4): MuJoCo for rigid-body dynamics, SUNDIALS CVODE for time.
+# Full nonlinear simulation (issue 4): MuJoCo for rigid-body dynamics, SUNDIALS CVODE (BDF) and
+# ARKODE (one-step Runge-Kutta pairs, issue 10) for time.
 # Debian's mujoco CMake config (2.2.2) lists /usr/include/libqhull_r, which libmujoco-dev does not
 # pull in, so its imported target fails to generate: find the header and library directly.
 find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
@@ -85,7 +86,7 @@ add_library(vmc_simulation ${VMC_SIMULATION_SOURCES})
 target_include_directories(vmc_simulation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(vmc_simulation SYSTEM PUBLIC ${MUJOCO_INCLUDE_DIR})
 target_link_libraries(vmc_simulation PUBLIC vmc_virtual_models ${MUJOCO_LIBRARY} SUNDIALS::cvode_shared
-                      SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared)
+                      SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared)
 # MJCF robot models: found next to the sources, or where VMC_MODELS_DIR points at run time.
 target_compile_definitions(vmc_simulation PUBLIC VMC_DEFAULT_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models/robots")
 

@@ -34,6 +34,22 @@ std::pair<std::string, double> parseSet(const std::string& text) {
   }
 }
 
+/// An optional positive number within [lo, hi]; 0 (not given) stays 0.
+double positiveOption(const std::string& flag, const std::optional<double>& value, const std::string& unit, double lo, double hi) {
+  if (!value) return 0.0;
+  if (!(*value > 0.0 && *value >= lo && *value <= hi))
+    throw ParameterError(flag, *value, "must be a number in (0, " + std::to_string(hi) + "] (" + unit + ")" +
+                                           (lo > 0.0 ? ", at least " + std::to_string(lo) : ""));
+  return *value;
+}
+
+/// An optional count >= 1; not given: 0 (the default).
+long countOption(const std::string& flag, const std::optional<long>& value) {
+  if (!value) return 0;
+  if (*value < 1) throw ParameterError(flag, static_cast<double>(*value), "must be a whole number >= 1");
+  return *value;
+}
+
 /// "X:H" -> a step at x = X m rising H m.
 GroundStep parseGroundStep(const std::string& text) {
   const auto colon = text.find(':');
@@ -69,9 +85,24 @@ SimCommand::SimCommand(CLI::App& parent) {
       ->check(CLI::IsMember({"cvode", "mujoco", "both"}));
   app_->add_option("--control", control_, "sampled (1 kHz zero-order hold, default) | continuous (inside the ODE)")
       ->check(CLI::IsMember({"sampled", "continuous"}));
-  app_->add_option("--rtol", rtol_, "CVODE relative tolerance (default: the scenario's, 1e-6)")->check(CLI::PositiveNumber);
-  app_->add_option("--max-steps", max_steps_, "CVODE steps allowed per control tick before the run fails with 'too much work' "
-                                             "(default 100000)")->check(CLI::PositiveNumber);
+  std::string methods;
+  for (const auto& m : integratorNames()) methods += "\n    " + m.name + ": " + m.description;
+  app_->add_option("--integrator", integrator_,
+                   "cvode engine's integrator (default: " + defaultIntegrator(ControlMode::kSampled) + " for sampled control, " +
+                       defaultIntegrator(ControlMode::kContinuous) + " for continuous):" + methods);
+  app_->add_option("--rtol", rtol_, "integrator relative tolerance (default: the scenario's, 1e-6)");
+  app_->add_option("--atol", atol_, "integrator absolute tolerance, in the state's units (m, rad, m/s, N m ...; default: "
+                                    "the scenario's, 1e-8 or 1e-6)");
+  app_->add_option("--timestep", timestep_, "mujoco engine's timestep, s; must divide the 1 ms control period "
+                                            "(default 0.001; e.g. 0.0005, 0.00025)");
+  app_->add_option("--max-steps", max_steps_, "integrator steps allowed per control tick before the run fails with 'too much work' "
+                                             "(default 100000)");
+  app_->add_option("--max-total-steps", max_total_steps_,
+                   "integrator steps allowed over the whole run before it fails with 'too much work' (default " +
+                       std::to_string(defaultStepBudget(1.0)) + " per simulated second, at least " +
+                       std::to_string(defaultStepBudget(0.0)) + ")");
+  app_->add_option("--max-wall", max_wall_, "end the run as an integrator failure after this many seconds of wall-clock time "
+                                           "(default: no limit)");
   app_->add_option("--ground-slope", ground_slope_, "ground slope along +x, rad (uphill > 0; cvode engine)");
   app_->add_option("--ground-step", ground_steps_, "a step in the ground at X m rising H m, as X:H (repeatable; H < 0 steps down)");
   app_->add_option("--set", sets_, "scenario parameter NAME=VALUE (repeatable; see --list)");
@@ -91,8 +122,26 @@ int SimCommand::run() {
   ScenarioRunOptions options;
   options.t_end_s = t_end_;
   options.actuator = actuator_;
-  options.relative_tolerance = rtol_;
-  options.max_steps = max_steps_;
+  options.relative_tolerance = positiveOption("--rtol", rtol_, "relative tolerance", 1e-14, 1.0);
+  options.absolute_tolerance = positiveOption("--atol", atol_, "absolute tolerance", 1e-300, 1.0);
+  options.mujoco_timestep_s = positiveOption("--timestep", timestep_, "s", 1e-7, 0.001);
+  options.max_wall_s = positiveOption("--max-wall", max_wall_, "s", 0.0, 1e9);
+  options.max_steps = countOption("--max-steps", max_steps_);
+  options.max_total_steps = countOption("--max-total-steps", max_total_steps_);
+  options.integrator = integrator_;
+  if (!integrator_.empty()) {
+    IntegratorOptions probe;
+    probe.method = integrator_;
+    try {
+      validate(probe);
+    } catch (const ParameterError&) {
+      throw ParameterError("--integrator '" + integrator_ + "'", "is not known (known: " + integratorNameList() + ")");
+    }
+    if (engine_ == "mujoco")
+      throw ParameterError("--integrator", "chooses the cvode engine's integrator; --engine mujoco steps with MuJoCo's Euler (see --timestep)");
+  }
+  if (timestep_ && engine_ == "cvode")
+    throw ParameterError("--timestep", "is MuJoCo's timestep (--engine mujoco or both); the cvode engine's steps follow --rtol and --atol");
   if (control_ == "continuous") options.control = ControlMode::kContinuous;
   if (control_ == "sampled") options.control = ControlMode::kSampled;
   for (const auto& s : sets_) options.overrides.insert(parseSet(s));
@@ -109,6 +158,8 @@ int SimCommand::run() {
   auto runOn = [&](SimulationEngine engine, const std::string& label) {
     ScenarioRunOptions o = options;
     o.engine = engine;
+    if (engine == SimulationEngine::kMujoco) o.integrator.clear();  // each engine takes its own options (--engine both)
+    else o.mujoco_timestep_s = 0.0;
     const ProgressBar bar(terminal, "vmc sim " + scenario_ + " (" + label + ")");
     o.progress = [bar](double done) { bar.update(done); };
     return runScenario(scenario, o);

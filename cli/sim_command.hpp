@@ -1,6 +1,7 @@
 #pragma once
 // `vmc sim SCENARIO`: a full nonlinear simulation of a named experiment, judged by its criteria.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,11 +15,12 @@ class SimCommand : public Command {
   int run() override;
 
  private:
-  std::string scenario_, out_dir_, actuator_, engine_ = "cvode", control_;
+  std::string scenario_, out_dir_, actuator_, engine_ = "cvode", control_, integrator_;
   std::vector<std::string> sets_, ground_steps_;
   double ground_slope_ = 0.0;
-  double t_end_ = 0.0, rtol_ = 0.0;
-  long max_steps_ = 0;
+  double t_end_ = 0.0;
+  std::optional<double> rtol_, atol_, timestep_, max_wall_;
+  std::optional<long> max_steps_, max_total_steps_;
   bool json_ = false, list_ = false;
 };
 

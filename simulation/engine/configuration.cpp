@@ -21,16 +21,22 @@ Eigen::Matrix3d inverseRightJacobianSO3(const Eigen::Vector3d& phi) {
 }
 
 Eigen::VectorXd offsetRate(const mjModel* m, const Eigen::VectorXd& offset, const Eigen::VectorXd& qvel) {
-  Eigen::VectorXd rate = qvel;
+  Eigen::VectorXd rate(m->nv);
+  offsetRate(m, offset.data(), qvel.data(), rate.data());
+  return rate;
+}
+
+void offsetRate(const mjModel* m, const double* offset, const double* qvel, double* rate) {
+  Eigen::Map<Eigen::VectorXd>(rate, m->nv) = Eigen::Map<const Eigen::VectorXd>(qvel, m->nv);
   for (int j = 0; j < m->njnt; ++j) {
     const int a = m->jnt_dofadr[j];
     int rot = -1;
     if (m->jnt_type[j] == mjJNT_FREE) rot = a + 3;
     if (m->jnt_type[j] == mjJNT_BALL) rot = a;
     if (rot < 0) continue;
-    rate.segment<3>(rot) = inverseRightJacobianSO3(offset.segment<3>(rot)) * qvel.segment<3>(rot);
+    Eigen::Map<Eigen::Vector3d>(rate + rot) =
+        inverseRightJacobianSO3(Eigen::Map<const Eigen::Vector3d>(offset + rot)) * Eigen::Map<const Eigen::Vector3d>(qvel + rot);
   }
-  return rate;
 }
 
 }  // namespace vmc

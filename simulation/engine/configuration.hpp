@@ -22,6 +22,8 @@ Eigen::VectorXd configurationFromOffset(const mjModel* m, const Eigen::VectorXd&
 /// free joint; for a rotation (ball or free joint) omega_body = J_r(delta) d(delta)/dt, so
 /// d(delta)/dt = J_r^-1(delta) omega with J_r the right Jacobian of SO(3).
 Eigen::VectorXd offsetRate(const mjModel* m, const Eigen::VectorXd& offset, const Eigen::VectorXd& qvel);
+/// The same into rate (nv numbers), allocating nothing: the right-hand side's path.
+void offsetRate(const mjModel* m, const double* offset, const double* qvel, double* rate);
 
 /// J_r^-1(phi) = I + 1/2 [phi]x + (1/theta^2 - (1 + cos theta) / (2 theta sin theta)) [phi]x^2.
 Eigen::Matrix3d inverseRightJacobianSO3(const Eigen::Vector3d& phi);

@@ -72,10 +72,7 @@ std::string badValueReport(const mjData* d, const WarningCounts& before, double 
 RobotSetup nativeSetup(const RobotSetup& setup, const Controller& controller, double timestep_s) {
   if (!setup.model) throw std::invalid_argument("simulateMujoco: the setup has no model");
   RobotSetup s = setup;
-  s.model = RobotModel::load(setup.model->path(), /*mujoco_contacts=*/true);
-  mjModel* m = const_cast<mjModel*>(s.model->mj());  // just loaded, shared with no one yet
-  m->opt.timestep = timestep_s;
-  m->opt.integrator = mjINT_EULER;
+  s.model = RobotModel::shared(setup.model->path(), /*mujoco_contacts=*/true)->withNativeStepping(timestep_s);
   matchActuatorsToController(s.actuators, controller);
   return s;
 }
@@ -382,28 +379,34 @@ SimulationResult simulateMujoco(const RobotSetup& setup_in, Controller& controll
                                 const Eigen::VectorXd& qvel0, const SimulationOptions& o) {
   validate(o);
   const auto wall_start = std::chrono::steady_clock::now();
-  const RobotSetup setup = nativeSetup(setup_in, controller, o.control_period_s);
+  const double period = o.control_period_s;
+  const double h = o.mujoco_timestep_s > 0.0 ? o.mujoco_timestep_s : period;
+  const long substeps = std::lround(period / h);  // validate(o): the timestep divides the period
+  const RobotSetup setup = nativeSetup(setup_in, controller, h);
   NativePlant plant(setup, qpos0, qvel0);
   TraceRecorder recorder(setup, controller, o.trace_points, o.extra_columns);
   SimulationResult result;
-  const double h = o.control_period_s;
-  const long ticks = std::lround(o.t_end_s / h);
-  const long trace_every = std::max(1L, std::lround(o.trace_period_s / h));
+  const long ticks = std::lround(o.t_end_s / period);
+  const long trace_every = std::max(1L, std::lround(o.trace_period_s / period));
   const long progress_every = std::max(1L, ticks / 100);
   std::array<double, 3> integrals{0.0, 0.0, 0.0};  // dissipated, actuator work, contact work (J)
   std::vector<bool> switches;
   bool ok = true;
-  for (long k = 0; k <= ticks; ++k) {
-    const double t_k = k * h;
+  auto fail = [&](const std::string& why) {
+    result.failure = why;
+    ok = false;
+  };
+  for (long k = 0; k <= ticks && ok; ++k) {
+    const double t_k = k * period;
     try {
       if (std::string bad = plant.beginStep(t_k); !bad.empty()) {
-        result.failure = bad;
-        ok = false;
+        fail(bad);
         break;
       }
       const Sensors s = plant.sensors(t_k);
       controller.update(s);
-      const PlantSnapshot p = plant.snapshot(s, controller.evaluate(s));
+      const Command command = controller.evaluate(s);
+      PlantSnapshot p = plant.snapshot(s, command);
       if (k > 0) recordSwitchEvents(switches, s.foot_contact, t_k, setup.contact_sites, result.events);
       switches = s.foot_contact;
       if (k % trace_every == 0 || k == ticks) {
@@ -417,25 +420,35 @@ SimulationResult simulateMujoco(const RobotSetup& setup_in, Controller& controll
       result.t_reached_s = t_k;
       if (!result.stop_reason.empty() || k == ticks) break;
       if (o.progress && k % progress_every == 0) o.progress(static_cast<double>(k) / ticks);
-      const std::array<double, 2> step_powers_w = plant.stepPowers(p);
-      if (std::string bad = plant.advance(p, t_k); !bad.empty()) {
-        result.failure = bad;
-        ok = false;
-        break;
+      // MuJoCo's steps over the control period, the command held (zero-order hold).
+      for (long j = 0; j < substeps && ok; ++j) {
+        const double t_j = t_k + j * h;
+        if (j > 0) {
+          if (std::string bad = plant.beginStep(t_j); !bad.empty()) {
+            fail(bad);
+            break;
+          }
+          p = plant.snapshot(s, command);
+        }
+        const std::array<double, 2> step_powers_w = plant.stepPowers(p);
+        if (std::string bad = plant.advance(p, t_j); !bad.empty()) {
+          fail(bad);
+          break;
+        }
+        // Rectangle rule over the step: the held command's dissipation, and the powers at the
+        // step's mean velocity (stepPowers).
+        integrals[0] += h * p.command.virtual_dissipation_w;
+        integrals[1] += h * step_powers_w[0];
+        integrals[2] += h * step_powers_w[1];
+        ++result.stats.steps;
       }
-      // Rectangle rule over the step: the held command's dissipation, and the powers at the
-      // step's mean velocity (stepPowers).
-      integrals[0] += h * p.command.virtual_dissipation_w;
-      integrals[1] += h * step_powers_w[0];
-      integrals[2] += h * step_powers_w[1];
-      ++result.stats.steps;
     } catch (const std::exception& e) {
-      result.failure = std::string(e.what()) + " at " + timeText(t_k);
-      ok = false;
+      fail(std::string(e.what()) + " at " + timeText(t_k));
       break;
     }
   }
   result.complete = ok;
+  result.integrator = "mujoco-euler";
   result.stats.rhs_evals = result.stats.steps;  // one dynamics evaluation (mj_step) per step
   result.trace = recorder.take();
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

@@ -3,6 +3,7 @@
 #include <array>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <mutex>
 #include <stdexcept>
 
@@ -43,8 +44,32 @@ std::shared_ptr<const RobotModel> RobotModel::load(const std::string& name_or_pa
   // Our own ground contact replaces MuJoCo's solver; with contacts off and no other constraints,
   // qacc = M^-1 (qfrc_applied - qfrc_bias) to round-off.
   if (!mujoco_contacts) m->opt.disableflags |= mjDSBL_CONTACT;
-  m->opt.enableflags |= mjENBL_ENERGY;
+  // mjENBL_ENERGY stays off: the energy audit computes its own terms, and MuJoCo's would cost
+  // time in every right-hand-side evaluation.
   return std::shared_ptr<const RobotModel>(new RobotModel(m, path));
+}
+
+std::shared_ptr<const RobotModel> RobotModel::shared(const std::string& name_or_path, bool mujoco_contacts) {
+  namespace fs = std::filesystem;
+  const fs::path path = fs::weakly_canonical(resolveModelPath(name_or_path));
+  std::error_code ec;
+  const auto modified = fs::last_write_time(path, ec);
+  const std::string key = path.string() + (mujoco_contacts ? "|contacts" : "|") +
+                          std::to_string(modified.time_since_epoch().count());
+  static std::mutex cache_mutex;
+  static std::map<std::string, std::shared_ptr<const RobotModel>> cache;
+  const std::lock_guard<std::mutex> lock(cache_mutex);
+  auto it = cache.find(key);
+  if (it == cache.end()) it = cache.emplace(key, load(path.string(), mujoco_contacts)).first;
+  return it->second;
+}
+
+std::shared_ptr<const RobotModel> RobotModel::withNativeStepping(double timestep_s) const {
+  mjModel* m = mj_copyModel(nullptr, m_);
+  if (!m) throw std::runtime_error("MuJoCo could not copy the model " + path_);
+  m->opt.timestep = timestep_s;
+  m->opt.integrator = mjINT_EULER;
+  return std::shared_ptr<const RobotModel>(new RobotModel(m, path_));
 }
 
 RobotModel::~RobotModel() { mj_deleteModel(m_); }
@@ -88,7 +113,7 @@ RobotData::RobotData(std::shared_ptr<const RobotModel> model) : model_(std::move
 }
 RobotData::~RobotData() { mj_deleteData(d_); }
 
-void RobotData::setState(const Eigen::VectorXd& qpos, const Eigen::VectorXd& qvel) {
+void RobotData::setState(Eigen::Ref<const Eigen::VectorXd> qpos, Eigen::Ref<const Eigen::VectorXd> qvel) {
   const mjModel* m = model_->mj();
   Eigen::Map<Eigen::VectorXd>(d_->qpos, m->nq) = qpos;
   Eigen::Map<Eigen::VectorXd>(d_->qvel, m->nv) = qvel;
@@ -97,6 +122,11 @@ void RobotData::setState(const Eigen::VectorXd& qpos, const Eigen::VectorXd& qve
 }
 
 Eigen::VectorXd RobotData::accelerations(const Eigen::VectorXd& generalized_force) {
+  computeAccelerations(generalized_force);
+  return Eigen::Map<const Eigen::VectorXd>(d_->qacc, model_->nv());
+}
+
+void RobotData::computeAccelerations(Eigen::Ref<const Eigen::VectorXd> generalized_force) {
   const mjModel* m = model_->mj();
   Eigen::Map<Eigen::VectorXd>(d_->qfrc_applied, m->nv) = generalized_force;
   mju_zero(d_->xfrc_applied, 6 * m->nbody);  // never cleared by MuJoCo
@@ -104,7 +134,6 @@ Eigen::VectorXd RobotData::accelerations(const Eigen::VectorXd& generalized_forc
   mj_fwdActuation(m, d_);
   mj_fwdAcceleration(m, d_);
   mj_fwdConstraint(m, d_);  // no active constraints: qacc = qacc_smooth
-  return Eigen::Map<const Eigen::VectorXd>(d_->qacc, m->nv);
 }
 
 Eigen::MatrixXd RobotData::massMatrix() const {

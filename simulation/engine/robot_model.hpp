@@ -28,7 +28,15 @@ class RobotModel {
   /// Loads an MJCF file. `name_or_path` is a path, or the stem of a file in the models folder
   /// (models/robots, or $VMC_MODELS_DIR), e.g. "spring_turkey". Throws std::runtime_error with
   /// MuJoCo's message when the file does not load.
+  /// The model is the caller's own: a test may modify it through const_cast before sharing it.
   static std::shared_ptr<const RobotModel> load(const std::string& name_or_path, bool mujoco_contacts = false);
+  /// The one immutable model of this file (same path, same flags, same modification time) for
+  /// every caller in the process, loaded on first use: Pinocchio's shared Model. Sweeps and
+  /// tuning stop re-reading the XML at every point (each run keeps its own RobotData). Never
+  /// modify it; load() gives a private copy.
+  static std::shared_ptr<const RobotModel> shared(const std::string& name_or_path, bool mujoco_contacts = false);
+  /// A private copy (mj_copyModel, no XML) with MuJoCo's own stepping set: timestep and Euler.
+  std::shared_ptr<const RobotModel> withNativeStepping(double timestep_s) const;
   ~RobotModel();
   RobotModel(const RobotModel&) = delete;
   RobotModel& operator=(const RobotModel&) = delete;
@@ -75,9 +83,11 @@ class RobotData {
 
   /// Sets qpos/qvel and computes position- and velocity-dependent quantities (kinematics, com,
   /// mass matrix factor, bias forces): after this, Jacobians, sitePosition and massMatrix are valid.
-  void setState(const Eigen::VectorXd& qpos, const Eigen::VectorXd& qvel);
+  void setState(Eigen::Ref<const Eigen::VectorXd> qpos, Eigen::Ref<const Eigen::VectorXd> qvel);
   /// qacc = M^-1 (qfrc_applied - bias) for generalized forces (nv), after setState.
   Eigen::VectorXd accelerations(const Eigen::VectorXd& generalized_force);
+  /// The same into mj()->qacc, allocating nothing.
+  void computeAccelerations(Eigen::Ref<const Eigen::VectorXd> generalized_force);
 
   Eigen::MatrixXd massMatrix() const;                   ///< H(q), nv x nv (after setState)
   Eigen::VectorXd biasForces() const;                   ///< C(q, qd) qd + g(q) (after setState)

@@ -39,6 +39,11 @@ RobotSystem::RobotSystem(RobotSetup setup, Controller& controller)
   validate(setup_.contact);
   sensor_map_ = SensorMap::of(m, joints, setup_.pitch_joint, setup_.attitude_joint, setup_.contact_switch_threshold_n);
   anchor_ = Eigen::Map<const Eigen::VectorXd>(m.mj()->qpos0, m.nq());
+  scratch_qpos_.resize(m.nq());
+  scratch_qvel_.resize(nv_);
+  scratch_force_.resize(nv_);
+  scratch_jacobian_.resize(3, nv_);
+  contact_forces_.resize(contacts_.size());
 }
 
 Eigen::VectorXd RobotSystem::qpos(const Eigen::VectorXd& y) const {
@@ -72,23 +77,40 @@ Eigen::VectorXd RobotSystem::recentre(const Eigen::VectorXd& y) {
   return out;
 }
 
-void RobotSystem::setKinematics(const Eigen::VectorXd& y) { data_.setState(qpos(y), y.segment(nv_, nv_)); }
+void RobotSystem::setKinematics(ConstState y) {
+  scratch_qpos_ = anchor_;
+  mj_integratePos(model().mj(), scratch_qpos_.data(), y.data(), 1.0);  // the offset is y's head
+  data_.setState(scratch_qpos_, y.segment(nv_, nv_));
+}
+
+double RobotSystem::computeContactForces(const Eigen::VectorXd& qvel, Eigen::VectorXd* force) {
+  const mjModel* m = model().mj();
+  double power_w = 0.0;
+  for (size_t c = 0; c < contacts_.size(); ++c) {
+    mj_jacSite(m, data_.mj(), scratch_jacobian_.data(), nullptr, contacts_[c].site_id);
+    const Eigen::Vector3d v = scratch_jacobian_ * qvel;
+    contact_forces_[c] = groundContactForce(setup_.ground, setup_.contact, contacts_[c].radius_m, data_.sitePosition(contacts_[c].site_id), v);
+    const ContactForce& f = contact_forces_[c];
+    if (!force || !f.in_contact()) continue;
+    force->noalias() += scratch_jacobian_.transpose() * f.force_n;
+    power_w += f.force_n.dot(v);
+  }
+  return power_w;
+}
 
 std::vector<ContactForce> RobotSystem::contactForces() {
-  std::vector<ContactForce> out;
-  out.reserve(contacts_.size());
-  const Eigen::VectorXd qvel = Eigen::Map<const Eigen::VectorXd>(data_.mj()->qvel, nv_);
-  for (const auto& c : contacts_) {
-    const Eigen::Vector3d v = data_.siteJacobian(c.site_id) * qvel;
-    out.push_back(groundContactForce(setup_.ground, setup_.contact, c.radius_m, data_.sitePosition(c.site_id), v));
-  }
-  return out;
+  scratch_qvel_ = Eigen::Map<const Eigen::VectorXd>(data_.mj()->qvel, nv_);
+  computeContactForces(scratch_qvel_, nullptr);
+  return contact_forces_;
 }
 
 PlantSnapshot RobotSystem::evaluate(double t, const Eigen::VectorXd& y, const Command* held) {
   setKinematics(y);
   PlantSnapshot p;
-  p.contacts = contactForces();
+  p.qvel = y.segment(nv_, nv_);
+  Eigen::VectorXd force = Eigen::VectorXd::Zero(nv_);
+  p.contact_power_w = computeContactForces(p.qvel, &force);
+  p.contacts = contact_forces_;
   p.sensors = sensor_map_.read(data_.mj(), t, p.contacts);
   p.command = held ? *held : controller_.evaluate(p.sensors);
   const int n = static_cast<int>(setup_.actuators.size());
@@ -96,8 +118,6 @@ PlantSnapshot RobotSystem::evaluate(double t, const Eigen::VectorXd& y, const Co
     throw std::logic_error("controller returned " + std::to_string(p.command.torque_n_m.size()) + " torques for " +
                            std::to_string(n) + " joints");
   p.qpos = Eigen::Map<const Eigen::VectorXd>(data_.mj()->qpos, model().nq());
-  p.qvel = y.segment(nv_, nv_);
-  Eigen::VectorXd force = Eigen::VectorXd::Zero(nv_);
   p.limited_torque.resize(n);
   p.applied_torque.resize(n);
   p.saturated.assign(n, false);
@@ -114,60 +134,79 @@ PlantSnapshot RobotSystem::evaluate(double t, const Eigen::VectorXd& y, const Co
     p.motor_power_w += motorPower(a, x, p.limited_torque(i), theta, rate);
     p.actuator_energy_j += actuatorStoredEnergy(a, x, p.limited_torque(i), theta);
   }
-  for (size_t c = 0; c < contacts_.size(); ++c) {
-    if (!p.contacts[c].in_contact()) continue;
-    const Eigen::MatrixXd jac = data_.siteJacobian(contacts_[c].site_id);
-    force += jac.transpose() * p.contacts[c].force_n;
-    p.contact_power_w += p.contacts[c].force_n.dot(jac * p.qvel);
-  }
   p.kinetic_j = data_.kineticEnergy();
   p.gravity_potential_j = data_.gravityPotential();
-  p.qacc = data_.accelerations(force);
+  data_.computeAccelerations(force);
+  p.qacc = Eigen::Map<const Eigen::VectorXd>(data_.mj()->qacc, nv_);
   return p;
 }
 
-bool RobotSystem::derivatives(double t, const Eigen::VectorXd& y, const Command* held, Eigen::VectorXd& ydot, std::string* failure) {
+bool RobotSystem::derivatives(double t, ConstState y, const Command* held, Eigen::Ref<Eigen::VectorXd> ydot,
+                              std::string* failure) {
   if (!y.allFinite()) {
     if (failure) *failure = "non-finite state (NaN or inf) at t = " + std::to_string(t) + " s";
     return false;
   }
-  const PlantSnapshot p = evaluate(t, y, held);
-  ydot.resize(stateSize());
-  ydot.head(nv_) = offsetRate(model().mj(), y.head(nv_), p.qvel);
-  ydot.segment(nv_, nv_) = p.qacc;
-  for (size_t i = 0; i < setup_.actuators.size(); ++i)
-    actuatorDerivative(setup_.actuators[i], y.data() + actuator_state_[i], p.limited_torque(i),
-                       p.qpos(actuator_qpos_[i]), p.qvel(actuator_dof_[i]), ydot.data() + actuator_state_[i]);
-  ydot(integrals_ + 0) = p.command.virtual_dissipation_w;
-  ydot(integrals_ + 1) = p.actuator_power_w;
-  ydot(integrals_ + 2) = p.contact_power_w;
-  if (!p.qacc.allFinite()) {
+  setKinematics(y);
+  const mjData* d = data_.mj();
+  scratch_qvel_ = y.segment(nv_, nv_);
+  scratch_force_.setZero();
+  const double contact_power_w = computeContactForces(scratch_qvel_, &scratch_force_);
+  Command evaluated;  // continuous control only: the controller's force law at this very state
+  const Command* command = held;
+  if (!command) {
+    evaluated = controller_.evaluate(sensor_map_.read(d, t, contact_forces_));
+    command = &evaluated;
+  }
+  const int n = static_cast<int>(setup_.actuators.size());
+  if (command->torque_n_m.size() != n)
+    throw std::logic_error("controller returned " + std::to_string(command->torque_n_m.size()) + " torques for " +
+                           std::to_string(n) + " joints");
+  double actuator_power_w = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const auto& a = setup_.actuators[i];
+    const double theta = d->qpos[actuator_qpos_[i]], rate = scratch_qvel_(actuator_dof_[i]);
+    const double limited = limitedCommand(a, command->torque_n_m(i), rate, nullptr);
+    const double* x = y.data() + actuator_state_[i];
+    const double tau = actuatorTorque(a, x, limited, theta);
+    scratch_force_(actuator_dof_[i]) += tau;
+    actuator_power_w += tau * rate;
+    actuatorDerivative(a, x, limited, theta, rate, ydot.data() + actuator_state_[i]);
+  }
+  data_.computeAccelerations(scratch_force_);
+  offsetRate(model().mj(), y.data(), scratch_qvel_.data(), ydot.data());
+  ydot.segment(nv_, nv_) = Eigen::Map<const Eigen::VectorXd>(d->qacc, nv_);
+  ydot(integrals_ + 0) = command->virtual_dissipation_w;
+  ydot(integrals_ + 1) = actuator_power_w;
+  ydot(integrals_ + 2) = contact_power_w;
+  if (!ydot.segment(nv_, nv_).allFinite()) {
     if (failure) *failure = "non-finite accelerations at t = " + std::to_string(t) + " s";
     return false;
   }
   return true;
 }
 
-void RobotSystem::roots(double, const Eigen::VectorXd& y, Eigen::VectorXd& g) {
+void RobotSystem::roots(double, ConstState y, Eigen::Ref<Eigen::VectorXd> g) {
   setKinematics(y);
-  const std::vector<ContactForce> f = contactForces();
-  g.resize(rootCount());
-  for (size_t c = 0; c < f.size(); ++c) {
-    g(2 * c) = f[c].gap_m;
-    g(2 * c + 1) = f[c].normal_law_n;
+  scratch_qvel_ = y.segment(nv_, nv_);
+  computeContactForces(scratch_qvel_, nullptr);
+  for (size_t c = 0; c < contact_forces_.size(); ++c) {
+    g(2 * c) = contact_forces_[c].gap_m;
+    g(2 * c + 1) = contact_forces_[c].normal_law_n;
   }
 }
 
-long RobotSystem::contactMode(double, const Eigen::VectorXd& y) {
+long RobotSystem::contactMode(double, ConstState y) {
   setKinematics(y);
+  scratch_qvel_ = y.segment(nv_, nv_);
+  computeContactForces(scratch_qvel_, nullptr);
   long mode = 0;
-  const std::vector<ContactForce> f = contactForces();
-  for (size_t c = 0; c < f.size(); ++c)
-    if (f[c].in_contact()) mode |= 1L << c;
+  for (size_t c = 0; c < contact_forces_.size(); ++c)
+    if (contact_forces_[c].in_contact()) mode |= 1L << c;
   return mode;
 }
 
-Sensors RobotSystem::sensors(double t, const Eigen::VectorXd& y) {
+Sensors RobotSystem::sensors(double t, ConstState y) {
   setKinematics(y);
   return sensor_map_.read(data_.mj(), t, contactForces());
 }
@@ -185,7 +224,7 @@ double RobotSystem::lyapunov(const PlantSnapshot& p, const Command* held) const 
 }
 
 double RobotSystem::lyapunovRate(double t, const Eigen::VectorXd& y, const Command* held) {
-  Eigen::VectorXd ydot;
+  Eigen::VectorXd ydot(stateSize());
   if (!derivatives(t, y, held, ydot, nullptr)) return std::nan("");
   const double h = 1e-6;
   return (lyapunov(t + h, y + h * ydot, held) - lyapunov(t - h, y - h * ydot, held)) / (2.0 * h);

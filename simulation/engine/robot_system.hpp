@@ -71,13 +71,16 @@ class RobotSystem {
   /// at 2 pi and its series loses accuracy long before).
   bool offsetLarge(const Eigen::VectorXd& y) const;
 
-  /// dy/dt. held: the sampled controller's command (zero-order hold); nullptr: evaluate the
-  /// controller now (continuous control). Returns false with `failure` set on a bad state.
-  bool derivatives(double t, const Eigen::VectorXd& y, const Command* held, Eigen::VectorXd& ydot, std::string* failure);
-  /// Per contact point: the gap, and the normal law k d + c d' (both continuous in y).
-  void roots(double t, const Eigen::VectorXd& y, Eigen::VectorXd& g);
+  using ConstState = Eigen::Ref<const Eigen::VectorXd>;
+  /// dy/dt into ydot (stateSize()). held: the sampled controller's command (zero-order hold);
+  /// nullptr: evaluate the controller now (continuous control). Returns false with `failure` set
+  /// on a bad state. With a held command nothing is allocated: the integrator's hot path.
+  bool derivatives(double t, ConstState y, const Command* held, Eigen::Ref<Eigen::VectorXd> ydot, std::string* failure);
+  /// Per contact point: the gap, and the normal law k d + c d' (both continuous in y), into g
+  /// (rootCount()). Allocates nothing.
+  void roots(double t, ConstState y, Eigen::Ref<Eigen::VectorXd> g);
 
-  Sensors sensors(double t, const Eigen::VectorXd& y);
+  Sensors sensors(double t, ConstState y);
   PlantSnapshot snapshot(double t, const Eigen::VectorXd& y, const Command* held);
   /// Chapter 5: V = 1/2 qd^T H qd + gravity potential + virtual energies + actuator energies.
   double lyapunov(double t, const Eigen::VectorXd& y, const Command* held);
@@ -86,10 +89,14 @@ class RobotSystem {
   /// dV/dt along the flow: central difference of V along (1, dy/dt), step ~ 1e-6 s.
   double lyapunovRate(double t, const Eigen::VectorXd& y, const Command* held);
   /// Contact mode bits (which points are pressing), for the Jacobian cache.
-  long contactMode(double t, const Eigen::VectorXd& y);
+  long contactMode(double t, ConstState y);
 
  private:
-  void setKinematics(const Eigen::VectorXd& y);
+  /// MuJoCo's position and velocity stages at y (qpos = anchor (+) offset into scratch_qpos_).
+  void setKinematics(ConstState y);
+  /// Contact forces into contact_forces_ (after setKinematics); with generalized force and power
+  /// accumulated into `force` / returned when force is given.
+  double computeContactForces(const Eigen::VectorXd& qvel, Eigen::VectorXd* force);
   std::vector<ContactForce> contactForces();
   PlantSnapshot evaluate(double t, const Eigen::VectorXd& y, const Command* held);
 
@@ -101,6 +108,10 @@ class RobotSystem {
   SensorMap sensor_map_;
   int nv_ = 0, integrals_ = 0;
   Eigen::VectorXd anchor_;
+  // Scratch for the allocation-free right-hand side.
+  Eigen::VectorXd scratch_qpos_, scratch_qvel_, scratch_force_;
+  Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> scratch_jacobian_;
+  std::vector<ContactForce> contact_forces_;
 };
 
 }  // namespace vmc

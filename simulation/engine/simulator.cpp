@@ -10,12 +10,32 @@
 
 namespace vmc {
 
+std::string defaultIntegrator(ControlMode control) { return control == ControlMode::kContinuous ? "cvode-bdf" : "dirk-ark32"; }
+
+long defaultStepBudget(double t_end_s) { return std::max(100000L, std::lround(100000.0 * t_end_s)); }
+
 void validate(const SimulationOptions& o) {
   requirePositive("t_end", o.t_end_s, "simulated time, s");
   requirePositive("control_period", o.control_period_s, "s");
   requirePositive("trace_period", o.trace_period_s, "s");
+  requireNonNegative("max_wall", o.max_wall_s, "s, 0: no limit");
+  requireNonNegative("timestep", o.mujoco_timestep_s, "s, 0: the control period");
+  if (o.mujoco_timestep_s > 0.0) {
+    const double steps = o.control_period_s / o.mujoco_timestep_s;
+    if (o.mujoco_timestep_s > o.control_period_s || std::abs(steps - std::round(steps)) > 1e-9 * steps)
+      throw ParameterError("timestep", o.mujoco_timestep_s,
+                           "must divide the control period " + std::to_string(o.control_period_s) + " s (e.g. 0.001, 0.0005, 0.00025)");
+  }
   validate(o.integrator);
 }
+
+namespace {
+std::string timeText(double t_s) {
+  std::ostringstream when;
+  when << std::setprecision(9) << t_s;
+  return when.str();
+}
+}  // namespace
 
 SimulationResult simulate(RobotSystem& sys, const Eigen::VectorXd& qpos0, const Eigen::VectorXd& qvel0,
                           const SimulationOptions& o) {
@@ -27,26 +47,40 @@ SimulationResult simulate(RobotSystem& sys, const Eigen::VectorXd& qpos0, const 
   Command held;
   const Command* const held_or_null = sampled ? &held : nullptr;  // continuous: evaluate inside the RHS
 
-  CvodeIntegrator* integrator_ptr = nullptr;
-  auto rhs = [&](double t, const Eigen::VectorXd& y, Eigen::VectorXd& ydot) -> int {
+  IntegratorOptions io = o.integrator;
+  if (io.method.empty()) io.method = defaultIntegrator(o.control);
+  const long step_budget = io.max_total_steps > 0 ? io.max_total_steps : defaultStepBudget(o.t_end_s);
+  // The wall-clock budget is checked inside the right-hand side (every 256 evaluations), so that
+  // a run stuck in one control tick ends too.
+  const bool wall_budget = o.max_wall_s > 0.0;
+  long rhs_calls = 0;
+  auto wallExceeded = [&] {
+    return wall_budget && std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count() > o.max_wall_s;
+  };
+  std::unique_ptr<Integrator> integrator;
+  auto rhs = [&](double t, Integrator::ConstState y, Integrator::StateRate ydot) -> int {
     std::string failure;
     try {
-      if (sys.derivatives(t, y, held_or_null, ydot, &failure)) return 0;
+      if (wall_budget && ++rhs_calls % 256 == 0 && wallExceeded()) {
+        failure = "the wall-clock budget of " + timeText(o.max_wall_s) + " s is used up (--max-wall)";
+      } else if (sys.derivatives(t, y, held_or_null, ydot, &failure)) {
+        return 0;
+      }
     } catch (const std::exception& e) {
       failure = std::string(e.what()) + " at t = " + std::to_string(t) + " s";
     }
-    integrator_ptr->setFailure(failure);
+    integrator->setFailure(failure);
     return 1;
   };
-  auto roots = [&](double t, const Eigen::VectorXd& y, Eigen::VectorXd& g) {
+  auto roots = [&](double t, Integrator::ConstState y, Integrator::StateRate g) {
     try {
       sys.roots(t, y, g);
     } catch (const std::exception&) {
       g.setOnes();
     }
   };
-  CvodeIntegrator integrator(sys.stateSize(), sys.rootCount(), rhs, roots, o.integrator);
-  integrator_ptr = &integrator;
+  integrator = makeIntegrator(sys.stateSize(), sys.rootCount(), rhs, roots, io);
+  result.integrator = integrator->name();
 
   Eigen::VectorXd y = sys.initialState(qpos0, qvel0, Eigen::VectorXd());
   const long ticks = std::lround(o.t_end_s / o.control_period_s);
@@ -57,15 +91,15 @@ SimulationResult simulate(RobotSystem& sys, const Eigen::VectorXd& qpos0, const 
     return sys.contactMode(t, state) + 1024L * sys.controller().discreteState();
   };
   auto restart = [&](double t) {
-    y = sys.recentre(integrator.state());
-    integrator.restart(t, y, mode(t, y));
+    y = sys.recentre(integrator->state());
+    integrator->restart(t, y, mode(t, y));
   };
-  integrator.restart(0.0, y, mode(0.0, y));
+  integrator->restart(0.0, y, mode(0.0, y));
 
   bool ok = true;
   for (long k = 0; k <= ticks && ok; ++k) {
     const double t_k = k * o.control_period_s;
-    Eigen::VectorXd y_k = integrator.state();
+    const Eigen::VectorXd y_k = integrator->state();
     try {
       const Sensors s = sys.sensors(t_k, y_k);
       const bool changed = sys.controller().update(s);
@@ -73,7 +107,7 @@ SimulationResult simulate(RobotSystem& sys, const Eigen::VectorXd& qpos0, const 
       const bool jump = (sampled && !o.naive_sampling && k > 0) || (changed && !(sampled && o.naive_sampling));
       if (jump || sys.offsetLarge(y_k)) restart(t_k);
       if (k % trace_every == 0 || k == ticks) {
-        const Eigen::VectorXd& y_now = integrator.state();
+        const Eigen::VectorXd& y_now = integrator->state();
         const PlantSnapshot p = sys.snapshot(t_k, y_now, held_or_null);
         const int ii = sys.integralIndex();
         const double v = o.energy_audit ? sys.lyapunov(p, held_or_null) : std::nan("");
@@ -93,16 +127,25 @@ SimulationResult simulate(RobotSystem& sys, const Eigen::VectorXd& qpos0, const 
     if (k == ticks) break;
     const double t_next = (k + 1) * o.control_period_s;
     while (true) {
-      const CvodeIntegrator::Result r = integrator.advance(t_next, sampled);
-      if (r.status == CvodeIntegrator::Status::kFailed) {
-        std::ostringstream when;
-        when << std::setprecision(9) << r.t;
-        result.failure = "integrator failed at t = " + when.str() + " s: " + r.failure;
+      const long steps_left = step_budget - integrator->stats().steps;
+      Integrator::Result r;
+      if (steps_left <= 0) {
+        r.status = Integrator::Status::kFailed;
+        r.t = integrator->time();
+      } else {
+        r = integrator->advance(t_next, sampled, std::min(steps_left, io.max_steps_per_call));
+      }
+      if (r.status == Integrator::Status::kFailed) {
+        // The budget is the cause when the steps are used up, whatever the library said.
+        if (integrator->stats().steps >= step_budget)
+          r.failure = "too much work: the run's budget of " + std::to_string(step_budget) + " integrator steps is used up " +
+                      "(--max-total-steps; the default allows " + std::to_string(defaultStepBudget(1.0)) + " per simulated second)";
+        result.failure = "integrator failed at t = " + timeText(r.t) + " s: " + r.failure;
         result.t_reached_s = r.t;
         ok = false;
         break;
       }
-      if (r.status == CvodeIntegrator::Status::kReached) break;
+      if (r.status == Integrator::Status::kReached) break;
       const auto& sites = sys.setup().contact_sites;
       for (size_t i = 0; i < r.roots.size(); ++i) {
         if (r.roots[i] == 0) continue;
@@ -117,7 +160,7 @@ SimulationResult simulate(RobotSystem& sys, const Eigen::VectorXd& qpos0, const 
     }
   }
   result.complete = ok;
-  result.stats = integrator.stats();
+  result.stats = integrator->stats();
   result.trace = recorder.take();
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   if (o.progress) o.progress(1.0);

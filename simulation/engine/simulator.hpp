@@ -1,12 +1,14 @@
 #pragma once
-// Runs a RobotSystem under its controller through time with CVODE and records a trace.
+// Runs a RobotSystem under its controller through time with one of the integrators of
+// integrator.hpp and records a trace.
 //
 // Control modes:
 //  sampled     the controller runs every control_period_s and its command is held (zero-order
-//              hold, as on the robot's computer). Efficient path: CVODE stops exactly at each
-//              tick and restarts there (the held torque jumps), re-using a Jacobian younger than
-//              jacobian_max_age_s from the same contact mode. `naive` keeps CVODE's history across
-//              the jumps instead (stops only): many error-test failures, for comparison.
+//              hold, as on the robot's computer). The integrator stops exactly at each tick and
+//              restarts there (the held torque jumps): free for ARKODE's one-step methods, a cold
+//              start at order 1 for CVODE's BDF (which re-uses a Jacobian younger than
+//              jacobian_max_age_s from the same contact mode). `naive` keeps the integrator's
+//              history across the jumps instead (stops only): many error-test failures.
 //  continuous  the controller's force law is evaluated inside the right-hand side; its discrete
 //              state (state machine) still advances at the control ticks, with a restart only
 //              when it changes.
@@ -17,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "simulation/engine/cvode_integrator.hpp"
+#include "simulation/engine/integrator.hpp"
 #include "simulation/engine/robot_system.hpp"
 #include "simulation/trace.hpp"
 
@@ -25,10 +27,23 @@ namespace vmc {
 
 enum class ControlMode { kSampled, kContinuous };
 
+/// The integrator a control mode runs when IntegratorOptions::method is empty: chosen by the
+/// work-precision benchmark (benchmarks/simulation_benchmark.cpp).
+std::string defaultIntegrator(ControlMode control);
+
+/// The whole-run step budget when IntegratorOptions::max_total_steps is 0: generous against
+/// every shipped scenario (the worst needs about 1/10 of it), small enough that a run the
+/// integrator cannot finish ends in seconds.
+long defaultStepBudget(double t_end_s);
+
 struct SimulationOptions {
   double t_end_s = 5.0;
   ControlMode control = ControlMode::kSampled;
   double control_period_s = 0.001;
+  /// MuJoCo engine only: its timestep (0: the control period); must divide the control period.
+  double mujoco_timestep_s = 0.0;
+  /// Ends the run as an integrator failure after this much wall-clock time (0: no limit).
+  double max_wall_s = 0.0;
   double trace_period_s = 0.005;      ///< rounded to a multiple of the control period
   bool naive_sampling = false;        ///< sampled mode without restarts (benchmark reference)
   bool energy_audit = true;           ///< V and dV/dt in the trace (costs a few evaluations per row)
@@ -57,6 +72,7 @@ struct SimulationResult {
   std::string stop_reason;     ///< set when the stop condition ended the run
   double t_reached_s = 0.0;
   double wall_s = 0.0;
+  std::string integrator;      ///< the method that ran (integratorNames(), or "mujoco-euler")
   IntegratorStats stats;
   std::vector<ContactEvent> events;
 };

@@ -1,0 +1,221 @@
+#include "simulation/engine/arkode_integrator.hpp"
+
+#include <cstdlib>
+
+#include <arkode/arkode_arkstep.h>
+#include <arkode/arkode_erkstep.h>
+#include <sunlinsol/sunlinsol_dense.h>
+
+#include "simulation/engine/sundials_support.hpp"
+
+namespace vmc {
+
+namespace {
+
+using sundials::check;
+using sundials::view;
+
+/// The calls ERKStep and ARKStep share, with the same signatures: one integrator class serves both.
+struct StepperApi {
+  int (*sstolerances)(void*, realtype, realtype);
+  int (*set_user_data)(void*, void*);
+  int (*set_max_num_steps)(void*, long);
+  int (*set_max_step)(void*, realtype);
+  int (*set_stop_time)(void*, realtype);
+  int (*set_init_step)(void*, realtype);
+  int (*set_err_handler)(void*, ARKErrHandlerFn, void*);
+  int (*root_init)(void*, int, ARKRootFn);
+  int (*set_no_inactive_root_warn)(void*);
+  int (*evolve)(void*, realtype, N_Vector, realtype*, int);
+  int (*get_root_info)(void*, int*);
+  int (*reset)(void*, realtype, N_Vector);
+  int (*get_current_step)(void*, realtype*);
+  int (*get_num_steps)(void*, long*);
+  int (*get_num_err_test_fails)(void*, long*);
+  int (*get_num_g_evals)(void*, long*);
+  int (*get_err_weights)(void*, N_Vector);
+  char* (*get_return_flag_name)(long);
+  void (*free)(void**);
+};
+
+const StepperApi kErk{ERKStepSStolerances,   ERKStepSetUserData,         ERKStepSetMaxNumSteps, ERKStepSetMaxStep,
+                      ERKStepSetStopTime,    ERKStepSetInitStep,         ERKStepSetErrHandlerFn, ERKStepRootInit,
+                      ERKStepSetNoInactiveRootWarn, ERKStepEvolve,       ERKStepGetRootInfo,    ERKStepReset,
+                      ERKStepGetCurrentStep, ERKStepGetNumSteps,         ERKStepGetNumErrTestFails,
+                      ERKStepGetNumGEvals,   ERKStepGetErrWeights,       ERKStepGetReturnFlagName, ERKStepFree};
+const StepperApi kArk{ARKStepSStolerances,   ARKStepSetUserData,         ARKStepSetMaxNumSteps, ARKStepSetMaxStep,
+                      ARKStepSetStopTime,    ARKStepSetInitStep,         ARKStepSetErrHandlerFn, ARKStepRootInit,
+                      ARKStepSetNoInactiveRootWarn, ARKStepEvolve,       ARKStepGetRootInfo,    ARKStepReset,
+                      ARKStepGetCurrentStep, ARKStepGetNumSteps,         ARKStepGetNumErrTestFails,
+                      ARKStepGetNumGEvals,   ARKStepGetErrWeights,       ARKStepGetReturnFlagName, ARKStepFree};
+
+class ArkodeRk : public Integrator {
+ public:
+  ArkodeRk(ArkodeMethod method, int n, int n_roots, Rhs rhs, Roots roots, const IntegratorOptions& options)
+      : method_(std::move(method)), api_(method_.implicit ? kArk : kErk), n_(n), n_roots_(n_roots), rhs_(std::move(rhs)),
+        roots_(std::move(roots)), options_(options), y_vec_(n, ctx_), weights_(n, ctx_),
+        jacobian_(n, options.jacobian_max_age_s), y_(Eigen::VectorXd::Zero(n)) {}
+  ~ArkodeRk() override {
+    if (mem_) api_.free(&mem_);
+    if (solver_) SUNLinSolFree(solver_);
+    if (matrix_) SUNMatDestroy(matrix_);
+  }
+
+  std::string name() const override { return method_.name; }
+  void restart(double t, const Eigen::VectorXd& y, long mode) override;
+  Result advance(double t_out, bool stop_exactly, long max_steps) override;
+  const Eigen::VectorXd& state() const override { return y_; }
+  double time() const override { return t_; }
+  IntegratorStats stats() const override;
+
+ private:
+  void create(double t);
+  static int rhsCallback(double t, N_Vector y, N_Vector ydot, void* self);
+  static int rootCallback(double t, N_Vector y, double* g, void* self);
+  static int jacobianCallback(double t, N_Vector y, N_Vector fy, SUNMatrix jac, void* self, N_Vector, N_Vector, N_Vector);
+  static void errorCallback(int code, const char* module, const char* function, char* msg, void* self);
+
+  ArkodeMethod method_;
+  const StepperApi& api_;
+  int n_, n_roots_;
+  Rhs rhs_;
+  Roots roots_;
+  IntegratorOptions options_;
+  sundials::Context ctx_;
+  sundials::Vector y_vec_, weights_;
+  void* mem_ = nullptr;
+  SUNMatrix matrix_ = nullptr;
+  SUNLinearSolver solver_ = nullptr;
+  sundials::JacobianCache jacobian_;
+  Eigen::VectorXd y_;
+  double t_ = 0.0;
+  long restarts_ = 0;
+  std::string last_error_;
+};
+
+int ArkodeRk::rhsCallback(double t, N_Vector y, N_Vector ydot, void* self_ptr) {
+  auto* self = static_cast<ArkodeRk*>(self_ptr);
+  Eigen::Map<Eigen::VectorXd> out = view(ydot);
+  if (self->rhs_(t, view(y), out) != 0) return -1;  // unrecoverable: the caller explains why
+  if (!out.allFinite()) {
+    self->rhs_failure_ = "non-finite derivative (NaN or inf) at t = " + std::to_string(t) + " s";
+    return -1;
+  }
+  return 0;
+}
+
+int ArkodeRk::rootCallback(double t, N_Vector y, double* g, void* self_ptr) {
+  auto* self = static_cast<ArkodeRk*>(self_ptr);
+  Eigen::Map<Eigen::VectorXd> gg(g, self->n_roots_);
+  self->roots_(t, view(y), gg);
+  return 0;
+}
+
+int ArkodeRk::jacobianCallback(double t, N_Vector y, N_Vector fy, SUNMatrix jac, void* self_ptr, N_Vector, N_Vector, N_Vector) {
+  auto* self = static_cast<ArkodeRk*>(self_ptr);
+  self->api_.get_err_weights(self->mem_, self->weights_.get());
+  return self->jacobian_.fill(t, y, fy, self->weights_.get(), jac, self->rhs_);
+}
+
+void ArkodeRk::errorCallback(int, const char* module, const char* function, char* msg, void* self_ptr) {
+  static_cast<ArkodeRk*>(self_ptr)->last_error_ = std::string(module) + " " + function + ": " + msg;
+}
+
+void ArkodeRk::create(double t) {
+  if (method_.implicit) {
+    mem_ = ARKStepCreate(nullptr, &rhsCallback, t, y_vec_.get(), ctx_.get());
+    if (!mem_) throw std::runtime_error("ARKStep: out of memory");
+    check(ARKStepSetTableNum(mem_, static_cast<ARKODE_DIRKTableID>(method_.table), ARKODE_ERK_NONE), "ARKStepSetTableNum");
+    matrix_ = SUNDenseMatrix(n_, n_, ctx_.get());
+    solver_ = SUNLinSol_Dense(y_vec_.get(), matrix_, ctx_.get());
+    if (!matrix_ || !solver_) throw std::runtime_error("ARKStep: out of memory");
+    check(ARKStepSetLinearSolver(mem_, solver_, matrix_), "ARKStepSetLinearSolver");
+    check(ARKStepSetJacFn(mem_, &jacobianCallback), "ARKStepSetJacFn");
+  } else {
+    mem_ = ERKStepCreate(&rhsCallback, t, y_vec_.get(), ctx_.get());
+    if (!mem_) throw std::runtime_error("ERKStep: out of memory");
+    check(ERKStepSetTableNum(mem_, static_cast<ARKODE_ERKTableID>(method_.table)), "ERKStepSetTableNum");
+  }
+  check(api_.set_user_data(mem_, this), "SetUserData");
+  check(api_.sstolerances(mem_, options_.relative_tolerance, options_.absolute_tolerance), "SStolerances");
+  check(api_.set_max_num_steps(mem_, options_.max_steps_per_call), "SetMaxNumSteps");
+  if (options_.max_step_s > 0.0) check(api_.set_max_step(mem_, options_.max_step_s), "SetMaxStep");
+  check(api_.set_err_handler(mem_, &errorCallback, this), "SetErrHandlerFn");
+  if (n_roots_ > 0) {
+    check(api_.root_init(mem_, n_roots_, &rootCallback), "RootInit");
+    api_.set_no_inactive_root_warn(mem_);
+  }
+}
+
+void ArkodeRk::restart(double t, const Eigen::VectorXd& y, long mode) {
+  y_ = y;
+  t_ = t;
+  view(y_vec_.get()) = y;
+  if (!mem_) {
+    create(t);
+  } else {
+    // The step the error controller proposed before the jump is the first step after it: the
+    // dynamics did not change, only the held input did (the method shrinks it if the error test
+    // fails). Without it every tick would begin with ARKODE's initial-step estimate.
+    double h_next = 0.0;
+    api_.get_current_step(mem_, &h_next);
+    check(api_.reset(mem_, t, y_vec_.get()), "Reset");
+    if (h_next > 0.0) api_.set_init_step(mem_, h_next);
+    ++restarts_;
+  }
+  jacobian_.restarted(mode);
+}
+
+Integrator::Result ArkodeRk::advance(double t_out, bool stop_exactly, long max_steps) {
+  Result r;
+  api_.set_max_num_steps(mem_, max_steps);
+  if (stop_exactly) api_.set_stop_time(mem_, t_out);
+  double t_reached = t_;
+  const int flag = api_.evolve(mem_, t_out, y_vec_.get(), &t_reached, ARK_NORMAL);
+  y_ = view(y_vec_.get());
+  t_ = t_reached;
+  r.t = t_reached;
+  if (flag == ARK_ROOT_RETURN) {
+    r.status = Status::kRoot;
+    r.roots.assign(n_roots_, 0);
+    api_.get_root_info(mem_, r.roots.data());
+  } else if (flag < 0) {
+    r.status = Status::kFailed;
+    char* name = api_.get_return_flag_name(flag);  // allocated by ARKODE
+    std::string cause = rhs_failure_.empty() ? std::string(name) : rhs_failure_;
+    free(name);
+    if (flag == ARK_TOO_MUCH_WORK)
+      cause = "too much work: " + std::to_string(max_steps) + " steps without reaching the next output time (--max-steps)";
+    r.failure = cause + (last_error_.empty() ? "" : " [" + last_error_ + "]");
+  }
+  return r;
+}
+
+IntegratorStats ArkodeRk::stats() const {
+  IntegratorStats s;
+  s.restarts = restarts_;
+  if (!mem_) return s;
+  api_.get_num_steps(mem_, &s.steps);  // Reset keeps ARKODE's counters
+  api_.get_num_err_test_fails(mem_, &s.error_test_failures);
+  api_.get_num_g_evals(mem_, &s.root_evals);
+  if (method_.implicit) {
+    long explicit_evals = 0, implicit_evals = 0;
+    ARKStepGetNumRhsEvals(mem_, &explicit_evals, &implicit_evals);
+    s.rhs_evals = explicit_evals + implicit_evals + jacobian_.evaluations() * n_;
+    ARKStepGetNumNonlinSolvConvFails(mem_, &s.nonlinear_failures);
+  } else {
+    ERKStepGetNumRhsEvals(mem_, &s.rhs_evals);
+  }
+  s.jacobian_evals = jacobian_.evaluations();
+  s.jacobian_reuses = jacobian_.reuses();
+  return s;
+}
+
+}  // namespace
+
+std::unique_ptr<Integrator> makeArkode(const ArkodeMethod& method, int n, int n_roots, Integrator::Rhs rhs,
+                                       Integrator::Roots roots, const IntegratorOptions& options) {
+  return std::make_unique<ArkodeRk>(method, n, n_roots, std::move(rhs), std::move(roots), options);
+}
+
+}  // namespace vmc

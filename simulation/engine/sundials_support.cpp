@@ -1,0 +1,53 @@
+#include "simulation/engine/sundials_support.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace vmc::sundials {
+
+Context::Context() {
+#if SUNDIALS_VERSION_MAJOR >= 7
+  check(SUNContext_Create(SUN_COMM_NULL, &ctx_), "SUNContext_Create");
+#else
+  check(SUNContext_Create(nullptr, &ctx_), "SUNContext_Create");
+#endif
+}
+
+Context::~Context() { SUNContext_Free(&ctx_); }
+
+Vector::Vector(int n, const Context& ctx) : v_(N_VNew_Serial(n, ctx.get())) {
+  if (!v_) throw std::runtime_error("SUNDIALS: out of memory for a vector of " + std::to_string(n));
+}
+
+Vector::~Vector() { N_VDestroy(v_); }
+
+void check(int flag, const char* what) {
+  if (flag < 0) throw std::runtime_error(std::string("SUNDIALS setup failed in ") + what + " (flag " + std::to_string(flag) + ")");
+}
+
+int JacobianCache::fill(double t, N_Vector y, N_Vector fy, N_Vector error_weights, SUNMatrix jac, const Integrator::Rhs& rhs) {
+  const bool reuse = fresh_restart_ && cached_mode_ == mode_ && t - cached_time_ < max_age_s_ && cached_.size() > 0;
+  fresh_restart_ = false;
+  if (reuse) {
+    ++reuses_;
+  } else {
+    const Eigen::Map<Eigen::VectorXd> yy = view(y), f0 = view(fy), w = view(error_weights);
+    const double srur = std::sqrt(std::numeric_limits<double>::epsilon());
+    cached_.resize(n_, n_);
+    yp_ = yy;
+    for (int j = 0; j < n_; ++j) {
+      const double inc = srur * std::max(std::abs(yy(j)), 1.0 / w(j));
+      yp_(j) = yy(j) + inc;
+      if (rhs(t, yp_, fp_) != 0) return -1;
+      cached_.col(j) = (fp_ - f0) / inc;
+      yp_(j) = yy(j);
+    }
+    ++evals_;
+    cached_time_ = t;
+    cached_mode_ = mode_;
+  }
+  for (int j = 0; j < n_; ++j) Eigen::Map<Eigen::VectorXd>(SUNDenseMatrix_Column(jac, j), n_) = cached_.col(j);
+  return cached_.allFinite() ? 0 : -1;
+}
+
+}  // namespace vmc::sundials

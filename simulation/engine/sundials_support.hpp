@@ -1,0 +1,80 @@
+#pragma once
+// SUNDIALS plumbing shared by the CVODE and ARKODE integrators: the context, views of N_Vectors
+// as Eigen maps (no copies), flag checks, and the cached difference-quotient Jacobian.
+
+#include <limits>
+#include <string>
+
+#include <Eigen/Dense>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include "simulation/engine/integrator.hpp"
+
+namespace vmc::sundials {
+
+/// Owns a SUNContext (6.x and 7.x signatures).
+class Context {
+ public:
+  Context();
+  ~Context();
+  Context(const Context&) = delete;
+  Context& operator=(const Context&) = delete;
+  SUNContext get() const { return ctx_; }
+
+ private:
+  SUNContext ctx_ = nullptr;
+};
+
+/// Owns a serial N_Vector of length n.
+class Vector {
+ public:
+  Vector(int n, const Context& ctx);
+  ~Vector();
+  Vector(const Vector&) = delete;
+  Vector& operator=(const Vector&) = delete;
+  N_Vector get() const { return v_; }
+
+ private:
+  N_Vector v_ = nullptr;
+};
+
+inline Eigen::Map<Eigen::VectorXd> view(N_Vector v) { return {N_VGetArrayPointer(v), N_VGetLength(v)}; }
+
+/// Throws std::runtime_error naming the SUNDIALS call for a negative flag (a setup error).
+void check(int flag, const char* what);
+
+/// A forward-difference Jacobian of the right-hand side, as CVODE's and ARKODE's own dense DQ
+/// (column j perturbed by sqrt(u) max(|y_j|, 1/w_j), w the error weights), cached so that the
+/// first request after a restart can be answered without n evaluations.
+///
+/// Why: a sampled controller restarts the integrator every tick; the dynamics barely change over a
+/// tick, so the first request after a restart is answered from a cache younger than max_age_s
+/// computed in the same discrete mode (contact set, controller state). Any other request (a
+/// convergence failure, the library's own refresh schedule) gets a freshly computed one.
+class JacobianCache {
+ public:
+  JacobianCache(int n, double max_age_s) : n_(n), max_age_s_(max_age_s), yp_(n), fp_(n) {}
+  /// The integrator restarted in `mode`: the next request may reuse the cache.
+  void restarted(long mode) {
+    mode_ = mode;
+    fresh_restart_ = true;
+  }
+  /// Writes the Jacobian into `jac` (dense n x n). Returns 0, or -1 when it is not finite or the
+  /// right-hand side failed on a perturbed state.
+  int fill(double t, N_Vector y, N_Vector fy, N_Vector error_weights, SUNMatrix jac, const Integrator::Rhs& rhs);
+  long evaluations() const { return evals_; }
+  long reuses() const { return reuses_; }
+
+ private:
+  int n_;
+  double max_age_s_;
+  Eigen::VectorXd yp_, fp_;
+  Eigen::MatrixXd cached_;
+  double cached_time_ = -std::numeric_limits<double>::infinity();
+  long cached_mode_ = -1, mode_ = 0, evals_ = 0, reuses_ = 0;
+  bool fresh_restart_ = false;
+};
+
+}  // namespace vmc::sundials
