@@ -28,6 +28,6 @@ struct ArkodeMethod {
 };
 
 std::unique_ptr<Integrator> makeArkode(const ArkodeMethod& method, int n, int n_roots, Integrator::Rhs rhs,
-                                       Integrator::Roots roots, const IntegratorOptions& options);
+                                       Integrator::Roots roots, const IntegratorOptions& options, Integrator::Jacobian jacobian);
 
 }  // namespace vmc

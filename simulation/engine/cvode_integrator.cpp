@@ -16,9 +16,9 @@ using sundials::view;
 
 class CvodeBdf : public Integrator {
  public:
-  CvodeBdf(int n, int n_roots, Rhs rhs, Roots roots, const IntegratorOptions& options)
+  CvodeBdf(int n, int n_roots, Rhs rhs, Roots roots, const IntegratorOptions& options, Jacobian jacobian)
       : n_(n), n_roots_(n_roots), rhs_(std::move(rhs)), roots_(std::move(roots)), options_(options), y_vec_(n, ctx_),
-        weights_(n, ctx_), jacobian_(n, options.jacobian_max_age_s), y_(Eigen::VectorXd::Zero(n)) {
+        weights_(n, ctx_), jacobian_(n, options.jacobian_max_age_s, std::move(jacobian)), y_(Eigen::VectorXd::Zero(n)) {
     cvode_ = CVodeCreate(CV_BDF, ctx_.get());
     matrix_ = SUNDenseMatrix(n_, n_, ctx_.get());
     solver_ = SUNLinSol_Dense(y_vec_.get(), matrix_, ctx_.get());
@@ -104,7 +104,7 @@ IntegratorStats CvodeBdf::cvodeCounters() const {
 IntegratorStats CvodeBdf::stats() const {
   IntegratorStats s = finished_;
   s.add(cvodeCounters());
-  s.rhs_evals += jacobian_.evaluations() * n_;  // the difference quotients' evaluations
+  s.rhs_evals += jacobian_.differenceQuotientEvaluations() * n_;
   s.jacobian_evals = jacobian_.evaluations();
   s.jacobian_reuses = jacobian_.reuses();
   s.restarts = restarts_;
@@ -170,8 +170,8 @@ Integrator::Result CvodeBdf::advance(double t_out, bool stop_exactly, long max_s
 }  // namespace
 
 std::unique_ptr<Integrator> makeCvodeBdf(int n, int n_roots, Integrator::Rhs rhs, Integrator::Roots roots,
-                                         const IntegratorOptions& options) {
-  return std::make_unique<CvodeBdf>(n, n_roots, std::move(rhs), std::move(roots), options);
+                                         const IntegratorOptions& options, Integrator::Jacobian jacobian) {
+  return std::make_unique<CvodeBdf>(n, n_roots, std::move(rhs), std::move(roots), options, std::move(jacobian));
 }
 
 }  // namespace vmc

@@ -14,6 +14,6 @@
 namespace vmc {
 
 std::unique_ptr<Integrator> makeCvodeBdf(int n, int n_roots, Integrator::Rhs rhs, Integrator::Roots roots,
-                                         const IntegratorOptions& options);
+                                         const IntegratorOptions& options, Integrator::Jacobian jacobian);
 
 }  // namespace vmc

@@ -48,4 +48,21 @@ ContactForce groundContactForce(const GroundProfile& ground, const ContactParame
   return f;
 }
 
+ContactJacobian groundContactJacobian(const GroundProfile& ground, const ContactParameters& p, double radius,
+                                      const Eigen::Vector3d& pos, const Eigen::Vector3d& vel) {
+  ContactJacobian j;
+  const ContactForce f = groundContactForce(ground, p, radius, pos, vel);
+  if (!f.in_contact()) return j;
+  const Eigen::Vector3d n = ground.normal(pos.x());
+  const Eigen::Matrix3d projection = Eigen::Matrix3d::Identity() - n * n.transpose();
+  const Eigen::Vector3d v_t = projection * vel;
+  const double rho = std::sqrt(v_t.squaredNorm() + p.slip_velocity_m_s * p.slip_velocity_m_s);
+  const Eigen::Vector3d direction = n - p.friction_coefficient * v_t / rho;
+  j.d_position = -p.stiffness_n_per_m * direction * n.transpose();
+  j.d_velocity = -p.damping() * direction * n.transpose() -
+                 p.friction_coefficient * f.normal_n *
+                     (Eigen::Matrix3d::Identity() / rho - v_t * v_t.transpose() / (rho * rho * rho)) * projection;
+  return j;
+}
+
 }  // namespace vmc

@@ -55,4 +55,17 @@ struct ContactForce {
 ContactForce groundContactForce(const GroundProfile& ground, const ContactParameters& params, double radius_m,
                                 const Eigen::Vector3d& position_m, const Eigen::Vector3d& velocity_m_s);
 
+/// d f / d p and d f / d v of groundContactForce (3 x 3 each, zero out of contact): what makes the
+/// dynamics stiff (the friction's slope mu f_n / v_reg at stick, the spring k and damper c), for
+/// an implicit integrator's Newton matrix. With gap g = n.(p - ground) - r, f_n = -k g - c n.v,
+/// u = v_t / rho, v_t = P v, P = I - n n^T, rho = sqrt(|v_t|^2 + v_reg^2), f = f_n (n - mu u):
+///   d f / d p = -k (n - mu u) n^T
+///   d f / d v = -c (n - mu u) n^T - mu f_n (I / rho - v_t v_t^T / rho^3) P
+/// (a step's height jump has no derivative; the slope's normal is constant).
+struct ContactJacobian {
+  Eigen::Matrix3d d_position = Eigen::Matrix3d::Zero(), d_velocity = Eigen::Matrix3d::Zero();
+};
+ContactJacobian groundContactJacobian(const GroundProfile& ground, const ContactParameters& params, double radius_m,
+                                      const Eigen::Vector3d& position_m, const Eigen::Vector3d& velocity_m_s);
+
 }  // namespace vmc

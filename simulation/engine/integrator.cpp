@@ -25,6 +25,10 @@ const std::vector<MethodEntry>& methods() {
       {{"dirk-sdirk21", "ARKODE implicit SDIRK 2(1), L-stable, 2 stages", true}, ARKODE_SDIRK_2_1_2},
       {{"dirk-ark32", "ARKODE implicit ESDIRK 3(2) of ARK3(2)4L[2]SA, L-stable, 4 stages", true}, ARKODE_ARK324L2SA_DIRK_4_2_3},
       {{"dirk-ark43", "ARKODE implicit ESDIRK 4(3) of ARK4(3)6L[2]SA, L-stable, 6 stages", true}, ARKODE_ARK436L2SA_DIRK_6_3_4},
+      {{"dirk-kvaerno32", "ARKODE implicit ESDIRK 3(2) of Kvaerno, L-stable, stiffly accurate, 4 stages", true}, ARKODE_KVAERNO_4_2_3},
+      {{"dirk-esdirk32", "ARKODE implicit ESDIRK 3(2) 4L[2]SA of Kennedy-Carpenter 2016, 4 stages", true}, ARKODE_ESDIRK324L2SA_4_2_3},
+      {{"dirk-esdirk32i", "ARKODE implicit ESDIRK 3(2) I5L[2]SA of Kennedy-Carpenter 2016, 5 stages", true}, ARKODE_ESDIRK32I5L2SA_5_2_3},
+      {{"dirk-esdirk43", "ARKODE implicit ESDIRK 4(3) 6L[2]SA of Kennedy-Carpenter 2016, 6 stages", true}, ARKODE_ESDIRK436L2SA_6_3_4},
   };
   return m;
 }
@@ -75,12 +79,13 @@ void IntegratorStats::add(const IntegratorStats& s) {
 }
 
 std::unique_ptr<Integrator> makeIntegrator(int n, int n_roots, Integrator::Rhs rhs, Integrator::Roots roots,
-                                           const IntegratorOptions& options) {
+                                           const IntegratorOptions& options, Integrator::Jacobian jacobian) {
   validate(options);
   const MethodEntry* m = findMethod(options.method);
   if (!m) throw ParameterError("integrator", "is not set (known: " + integratorNameList() + ")");
-  if (m->arkode_table < 0) return makeCvodeBdf(n, n_roots, std::move(rhs), std::move(roots), options);
-  return makeArkode({m->info.implicit, m->arkode_table, m->info.name}, n, n_roots, std::move(rhs), std::move(roots), options);
+  if (m->arkode_table < 0) return makeCvodeBdf(n, n_roots, std::move(rhs), std::move(roots), options, std::move(jacobian));
+  return makeArkode({m->info.implicit, m->arkode_table, m->info.name}, n, n_roots, std::move(rhs), std::move(roots), options,
+                    std::move(jacobian));
 }
 
 }  // namespace vmc

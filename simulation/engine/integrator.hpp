@@ -66,6 +66,9 @@ class Integrator {
   /// f(t, y, ydot) returns 0, or nonzero with setFailure() called to say why (NaN, invalid state).
   using Rhs = std::function<int(double t, ConstState y, StateRate ydot)>;
   using Roots = std::function<void(double t, ConstState y, StateRate g)>;
+  /// d(ydot)/dy (n x n, column-major) for implicit methods, exact or an approximation good enough
+  /// for modified Newton; returns 0, or nonzero when it cannot be formed. Empty: difference quotients.
+  using Jacobian = std::function<int(double t, ConstState y, Eigen::Ref<Eigen::MatrixXd> jacobian)>;
 
   virtual ~Integrator() = default;
   virtual std::string name() const = 0;
@@ -100,6 +103,6 @@ class Integrator {
 /// The integrator named options.method (which must be set) for a state of size n with n_roots
 /// root functions. Throws ParameterError("integrator", ...) for an unknown name.
 std::unique_ptr<Integrator> makeIntegrator(int n, int n_roots, Integrator::Rhs rhs, Integrator::Roots roots,
-                                           const IntegratorOptions& options);
+                                           const IntegratorOptions& options, Integrator::Jacobian jacobian = {});
 
 }  // namespace vmc

@@ -72,6 +72,14 @@ std::shared_ptr<const RobotModel> RobotModel::withNativeStepping(double timestep
   return std::shared_ptr<const RobotModel>(new RobotModel(m, path_));
 }
 
+RobotModel::RobotModel(mjModel* m, std::string path) : m_(m), path_(std::move(path)) {
+  bool limits = false;
+  for (int j = 0; j < m->njnt; ++j) limits = limits || m->jnt_limited[j];
+  for (int v = 0; v < m->nv; ++v) limits = limits || m->dof_frictionloss[v] > 0.0;
+  unconstrained_ = (m->opt.disableflags & (mjDSBL_CONTACT | mjDSBL_CONSTRAINT)) && m->neq == 0 && m->ntendon == 0 &&
+                   m->nu == 0 && !limits;
+}
+
 RobotModel::~RobotModel() { mj_deleteModel(m_); }
 
 double RobotModel::totalMass() const {
@@ -108,7 +116,8 @@ std::vector<ContactPointSpec> RobotModel::contactPoints(const std::vector<std::s
   return out;
 }
 
-RobotData::RobotData(std::shared_ptr<const RobotModel> model) : model_(std::move(model)), d_(mj_makeData(model_->mj())) {
+RobotData::RobotData(std::shared_ptr<const RobotModel> model)
+    : model_(std::move(model)), d_(mj_makeData(model_->mj())), smooth_force_(model_->nv()) {
   if (!d_) throw std::runtime_error("MuJoCo could not allocate data for " + model_->path());
 }
 RobotData::~RobotData() { mj_deleteData(d_); }
@@ -117,6 +126,18 @@ void RobotData::setState(Eigen::Ref<const Eigen::VectorXd> qpos, Eigen::Ref<cons
   const mjModel* m = model_->mj();
   Eigen::Map<Eigen::VectorXd>(d_->qpos, m->nq) = qpos;
   Eigen::Map<Eigen::VectorXd>(d_->qvel, m->nv) = qvel;
+  if (model_->unconstrained()) {
+    // The stages mj_fwdPosition / mj_fwdVelocity run that matter without constraints; the rest
+    // (lights, tendons, transmission, collision, constraint rows) would only cost time.
+    mj_kinematics(m, d_);
+    mj_comPos(m, d_);
+    mj_crb(m, d_);
+    mj_factorM(m, d_);
+    mj_comVel(m, d_);
+    mj_passive(m, d_);
+    mj_rne(m, d_, 0, d_->qfrc_bias);
+    return;
+  }
   mj_fwdPosition(m, d_);  // kinematics, com, crb + factorM
   mj_fwdVelocity(m, d_);  // bias forces (rne with zero acceleration)
 }
@@ -128,6 +149,14 @@ Eigen::VectorXd RobotData::accelerations(const Eigen::VectorXd& generalized_forc
 
 void RobotData::computeAccelerations(Eigen::Ref<const Eigen::VectorXd> generalized_force) {
   const mjModel* m = model_->mj();
+  if (model_->unconstrained()) {
+    // mj_fwdAcceleration + mj_fwdConstraint with nothing to constrain: qacc = M^-1 qfrc_smooth.
+    const int nv = m->nv;
+    smooth_force_ = generalized_force + Eigen::Map<const Eigen::VectorXd>(d_->qfrc_passive, nv) -
+                    Eigen::Map<const Eigen::VectorXd>(d_->qfrc_bias, nv);
+    mj_solveM(m, d_, d_->qacc, smooth_force_.data(), 1);
+    return;
+  }
   Eigen::Map<Eigen::VectorXd>(d_->qfrc_applied, m->nv) = generalized_force;
   mju_zero(d_->xfrc_applied, 6 * m->nbody);  // never cleared by MuJoCo
   mju_zero(d_->ctrl, m->nu);

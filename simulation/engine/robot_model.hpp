@@ -43,6 +43,10 @@ class RobotModel {
 
   const mjModel* mj() const { return m_; }
   const std::string& path() const { return path_; }
+  /// No constraint can act (contacts off, no equality, joint limit, friction loss, tendon or MuJoCo
+  /// actuator): qacc = M^-1 (qfrc_applied + passive - bias) exactly, and RobotData evaluates only
+  /// the stages that need (kinematics, com, crb, factorM, com velocities, passive, rne).
+  bool unconstrained() const { return unconstrained_; }
   int nq() const { return m_->nq; }
   int nv() const { return m_->nv; }
   double totalMass() const;
@@ -61,9 +65,10 @@ class RobotModel {
   std::vector<ContactPointSpec> contactPoints(const std::vector<std::string>& sites) const;
 
  private:
-  RobotModel(mjModel* m, std::string path) : m_(m), path_(std::move(path)) {}
+  RobotModel(mjModel* m, std::string path);
   mjModel* m_;
   std::string path_;
+  bool unconstrained_ = false;
 };
 
 /// Directory holding the MJCF models: $VMC_MODELS_DIR if set, else the source tree's models/robots.
@@ -83,6 +88,7 @@ class RobotData {
 
   /// Sets qpos/qvel and computes position- and velocity-dependent quantities (kinematics, com,
   /// mass matrix factor, bias forces): after this, Jacobians, sitePosition and massMatrix are valid.
+  /// Allocates nothing.
   void setState(Eigen::Ref<const Eigen::VectorXd> qpos, Eigen::Ref<const Eigen::VectorXd> qvel);
   /// qacc = M^-1 (qfrc_applied - bias) for generalized forces (nv), after setState.
   Eigen::VectorXd accelerations(const Eigen::VectorXd& generalized_force);
@@ -100,6 +106,7 @@ class RobotData {
  private:
   std::shared_ptr<const RobotModel> model_;
   mjData* d_;
+  Eigen::VectorXd smooth_force_;  ///< scratch: qfrc_applied + passive - bias
 };
 
 }  // namespace vmc

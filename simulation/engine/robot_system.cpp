@@ -1,6 +1,7 @@
 #include "simulation/engine/robot_system.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "simulation/engine/configuration.hpp"
@@ -186,6 +187,79 @@ bool RobotSystem::derivatives(double t, ConstState y, const Command* held, Eigen
   return true;
 }
 
+void RobotSystem::stiffJacobian(double t, ConstState y, const Command& held, Eigen::Ref<Eigen::MatrixXd> jac) {
+  const mjModel* m = model().mj();
+  const int n_act = stateSize() - kIntegrals - 2 * nv_;
+  // Configuration columns by forward differences of the right-hand side (nv evaluations): the
+  // contact point's velocity J_c(q) q' moves with q, and through the friction's slope that is as
+  // stiff as the friction itself; a closed form would need MuJoCo's dJ/dq, which 2.2 lacks.
+  Eigen::VectorXd f0(stateSize()), f1(stateSize()), shifted = y;
+  if (!derivatives(t, y, &held, f0, nullptr)) throw std::runtime_error("non-finite state");
+  for (int j = 0; j < nv_; ++j) {
+    const double inc = std::sqrt(std::numeric_limits<double>::epsilon()) * std::max(1e-2, std::abs(y(j)));
+    shifted(j) = y(j) + inc;
+    if (!derivatives(t, shifted, &held, f1, nullptr)) throw std::runtime_error("non-finite state");
+    jac.col(j) = (f1 - f0) / inc;
+    shifted(j) = y(j);
+  }
+  jac.rightCols(stateSize() - nv_).setZero();
+  setKinematics(y);
+  const mjData* d = data_.mj();
+  scratch_qvel_ = y.segment(nv_, nv_);
+  // Kinematic rows: d offset' / d qvel (the identity for hinges and slides).
+  Eigen::VectorXd unit = Eigen::VectorXd::Zero(nv_), column(nv_);
+  for (int j = 0; j < nv_; ++j) {
+    unit(j) = 1.0;
+    offsetRate(m, y.data(), unit.data(), column.data());
+    jac.block(0, nv_ + j, nv_, 1) = column;
+    unit(j) = 0.0;
+  }
+  // [0 | K_v | B], then M^-1 of it: the acceleration rows of the velocity and actuator columns.
+  // The energy integrals' rows matter too: the Newton convergence test weighs every component.
+  Eigen::MatrixXd coupling = Eigen::MatrixXd::Zero(nv_, 2 * nv_ + n_act);
+  auto contact_work = jac.row(integrals_ + 2);
+  for (const auto& c : contacts_) {
+    mj_jacSite(m, d, scratch_jacobian_.data(), nullptr, c.site_id);
+    const Eigen::Vector3d v = scratch_jacobian_ * scratch_qvel_;
+    const Eigen::Vector3d p = data_.sitePosition(c.site_id);
+    const ContactJacobian cj = groundContactJacobian(setup_.ground, setup_.contact, c.radius_m, p, v);
+    if (cj.d_velocity.isZero()) continue;
+    const Eigen::Vector3d f = groundContactForce(setup_.ground, setup_.contact, c.radius_m, p, v).force_n;
+    coupling.middleCols(nv_, nv_) += scratch_jacobian_.transpose() * cj.d_velocity * scratch_jacobian_;
+    contact_work.segment(nv_, nv_) += (f.transpose() + v.transpose() * cj.d_velocity) * scratch_jacobian_;
+  }
+  for (size_t i = 0; i < setup_.actuators.size(); ++i) {
+    const JointActuatorSpec& a = setup_.actuators[i];
+    const int dof = actuator_dof_[i], first = actuator_state_[i], nx = a.stateCount();
+    const double theta = d->qpos[actuator_qpos_[i]], rate = scratch_qvel_(dof);
+    const double command = limitedCommand(a, held.torque_n_m(static_cast<int>(i)), rate, nullptr);
+    Eigen::VectorXd x = y.segment(first, nx), base(nx), moved(nx);
+    actuatorDerivative(a, x.data(), command, theta, rate, base.data());
+    const double tau0 = actuatorTorque(a, x.data(), command, theta);
+    // Forward differences of the actuator's own (cheap, pure) functions.
+    auto step = [](double v) { return 1e-7 * std::max(1.0, std::abs(v)); };
+    const double drate = step(rate);
+    // Actuator work tau theta': its row.
+    jac(integrals_ + 1, nv_ + dof) += tau0;
+    actuatorDerivative(a, x.data(), command, theta, rate + drate, moved.data());
+    jac.block(first, nv_ + dof, nx, 1) = (moved - base) / drate;
+    for (int k = 0; k < nx; ++k) {
+      const double dx = step(x(k));
+      x(k) += dx;
+      const double dtau_dx = (actuatorTorque(a, x.data(), command, theta) - tau0) / dx;
+      coupling(dof, first + k) += dtau_dx;
+      jac(integrals_ + 1, first + k) += rate * dtau_dx;
+      actuatorDerivative(a, x.data(), command, theta, rate, moved.data());
+      jac.block(first, first + k, nx, 1) = (moved - base) / dx;
+      x(k) -= dx;
+    }
+  }
+  // Column-major: each column of `coupling` is one right-hand side of M x = b for mj_solveM.
+  Eigen::MatrixXd accel(nv_, coupling.cols());
+  mj_solveM(m, data_.mj(), accel.data(), coupling.data(), static_cast<int>(coupling.cols()));
+  jac.block(nv_, nv_, nv_, nv_ + n_act) = accel.rightCols(nv_ + n_act);
+}
+
 void RobotSystem::roots(double, ConstState y, Eigen::Ref<Eigen::VectorXd> g) {
   setKinematics(y);
   scratch_qvel_ = y.segment(nv_, nv_);
@@ -204,6 +278,12 @@ long RobotSystem::contactMode(double, ConstState y) {
   for (size_t c = 0; c < contact_forces_.size(); ++c)
     if (contact_forces_[c].in_contact()) mode |= 1L << c;
   return mode;
+}
+
+double RobotSystem::jointInertia(int actuator_index, ConstState y) {
+  setKinematics(y);
+  const int dof = actuator_dof_[actuator_index];
+  return data_.massMatrix()(dof, dof);
 }
 
 Sensors RobotSystem::sensors(double t, ConstState y) {

@@ -76,6 +76,17 @@ class RobotSystem {
   /// nullptr: evaluate the controller now (continuous control). Returns false with `failure` set
   /// on a bad state. With a held command nothing is allocated: the integrator's hot path.
   bool derivatives(double t, ConstState y, const Command* held, Eigen::Ref<Eigen::VectorXd> ydot, std::string* failure);
+  /// d(ydot)/dy for an implicit method's Newton matrix at the cost of nv + 1 right-hand sides
+  /// instead of stateSize(): the configuration columns by forward differences, the others in
+  /// closed form, where the stiffness is (the rigid body's own velocity terms, Coriolis at rates
+  /// of 1-10 1/s, are left out):
+  ///   d offset' / d qvel = J_r^-1(offset)                       (configuration.hpp)
+  ///   d qacc / d (qvel, x) = M^-1 [ K_v | B ],  K_v = sum_c J_c^T (df_c/dv) J_c,  B = d tau_act / d x
+  ///   d x' / d (theta', x)                                      (actuators by differences)
+  ///   the energy integrals' rows: d(f.v)/dqvel = (f^T + v^T df/dv) J_c, d(tau theta')/d theta' = tau
+  /// (ground_contact.hpp gives df/dv). The held command enters as in derivatives() (sampled
+  /// control: no controller feedback). Accuracy is the error test's, never the Jacobian's.
+  void stiffJacobian(double t, ConstState y, const Command& held, Eigen::Ref<Eigen::MatrixXd> jacobian);
   /// Per contact point: the gap, and the normal law k d + c d' (both continuous in y), into g
   /// (rootCount()). Allocates nothing.
   void roots(double t, ConstState y, Eigen::Ref<Eigen::VectorXd> g);
@@ -88,6 +99,9 @@ class RobotSystem {
   double lyapunov(const PlantSnapshot& p, const Command* held) const;
   /// dV/dt along the flow: central difference of V along (1, dy/dt), step ~ 1e-6 s.
   double lyapunovRate(double t, const Eigen::VectorXd& y, const Command* held);
+  /// The largest inertia actuated joint i can feel, with every other joint locked: H_ii at y (kg m^2,
+  /// or kg for a slide). Contacts and free joints only lower it (down to 1 / (H^-1)_ii).
+  double jointInertia(int actuator_index, ConstState y);
   /// Contact mode bits (which points are pressing), for the Jacobian cache.
   long contactMode(double t, ConstState y);
 

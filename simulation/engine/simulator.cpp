@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 
 #include "models/parameter_error.hpp"
@@ -36,6 +37,40 @@ std::string timeText(double t_s) {
   return when.str();
 }
 }  // namespace
+
+void requireRepresentableSampledLoop(RobotSystem& sys, const Eigen::VectorXd& y0, const SimulationOptions& o) {
+  if (o.control != ControlMode::kSampled) return;
+  const double period = o.control_period_s, ticks = o.t_end_s / period;
+  const Sensors s0 = sys.sensors(0.0, y0);
+  const Eigen::VectorXd tau0 = sys.controller().evaluate(s0).torque_n_m;
+  const auto& actuators = sys.setup().actuators;
+  const std::vector<std::string> joints = sys.controller().actuatedJoints();
+  for (int j = 0; j < static_cast<int>(actuators.size()) && j < tau0.size(); ++j) {
+    if (std::isfinite(actuators[j].torque_limit_n_m)) continue;
+    auto sensitivity = [&](bool rate) {
+      Sensors s = s0;
+      double& x = rate ? s.joint_rates_rad_s(j) : s.joint_angles_rad(j);
+      const double h = 1e-6 * std::max(1.0, std::abs(x));
+      x += h;
+      return (sys.controller().evaluate(s).torque_n_m(j) - tau0(j)) / h;
+    };
+    const double g_v = sensitivity(true), g_q = sensitivity(false);
+    const double inertia = sys.jointInertia(j, y0);
+    const double rho = std::abs(1.0 + period * g_v / inertia + period * period * g_q / inertia);
+    if (!(rho > 1.0)) continue;
+    const double overflow_ticks =
+        (std::log(std::numeric_limits<double>::max()) - std::log(std::numeric_limits<double>::epsilon())) / std::log(rho);
+    if (overflow_ticks >= ticks) continue;
+    std::ostringstream why;
+    why << std::setprecision(3) << "with the joint's largest inertia I = " << inertia << " at the " << period * 1e3
+        << " ms control period the held torque multiplies its rate by " << rho << " per tick (d tau/d theta = " << g_q
+        << "): from round-off, double precision overflows after " << std::ceil(overflow_ticks) << " ticks ("
+        << std::ceil(overflow_ticks) * period << " s), before the run ends at " << o.t_end_s
+        << " s (the loop is stable only for rate gains below 2 I / T = " << 2.0 * inertia / period
+        << "; a torque limit would bound the growth)";
+    throw ParameterError("controller rate gain d tau/d theta' at joint '" + joints[j] + "'", g_v, why.str());
+  }
+}
 
 SimulationResult simulate(RobotSystem& sys, const Eigen::VectorXd& qpos0, const Eigen::VectorXd& qvel0,
                           const SimulationOptions& o) {
@@ -79,10 +114,24 @@ SimulationResult simulate(RobotSystem& sys, const Eigen::VectorXd& qpos0, const 
       g.setOnes();
     }
   };
-  integrator = makeIntegrator(sys.stateSize(), sys.rootCount(), rhs, roots, io);
+  // Sampled control holds the command: the stiff part of the Jacobian is the plant's alone and
+  // costs about one right-hand side (RobotSystem::stiffJacobian). Continuous control has the
+  // controller's feedback in the right-hand side: difference quotients see it.
+  Integrator::Jacobian jacobian;
+  if (sampled)
+    jacobian = [&](double t, Integrator::ConstState y, Eigen::Ref<Eigen::MatrixXd> jac) -> int {
+      try {
+        sys.stiffJacobian(t, y, held, jac);
+        return jac.allFinite() ? 0 : 1;
+      } catch (const std::exception&) {
+        return 1;
+      }
+    };
+  integrator = makeIntegrator(sys.stateSize(), sys.rootCount(), rhs, roots, io, jacobian);
   result.integrator = integrator->name();
 
   Eigen::VectorXd y = sys.initialState(qpos0, qvel0, Eigen::VectorXd());
+  requireRepresentableSampledLoop(sys, y, o);
   const long ticks = std::lround(o.t_end_s / o.control_period_s);
   const long trace_every = std::max(1L, std::lround(o.trace_period_s / o.control_period_s));
   const long progress_every = std::max(1L, ticks / 100);

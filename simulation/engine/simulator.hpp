@@ -77,6 +77,20 @@ struct SimulationResult {
   std::vector<ContactEvent> events;
 };
 
+/// Issue 9: a sampled (zero-order hold) servo whose gain double precision cannot carry through
+/// the run. For actuated joint j alone, with the largest inertia I_j it can feel (the others locked:
+/// H_jj, RobotSystem::jointInertia, so that the growth below is the least possible) and the
+/// controller's sensitivities g_v = d tau_j / d theta'_j, g_q = d tau_j / d theta_j (by
+/// differences at the initial sensors), the torque held over a period T turns the rate into
+///   v_{k+1} = v_k + (T / I_j) (g_v v_k + g_q q_k),   so |v| grows by  rho_j = |1 + T g_v / I_j + T^2 g_q / I_j|
+/// per tick (exact for g_q = 0). From round-off (eps = 2.2e-16 of 1 rad/s) the rate overflows
+/// double precision (1.8e308) after n_j = ln(DBL_MAX / eps) / ln rho_j = 745.8 / ln rho_j ticks;
+/// when that comes before the run's end no integrator can finish: throws ParameterError naming
+/// the joint. (The loop is stable only for rho_j < 1, e.g. a rate gain below 2 I_j / T; the
+/// bound here rejects only what must overflow, not every unstable loop.) Joints with a finite torque limit are exempt (the limit bounds the growth); so is
+/// continuous control (no hold).
+void requireRepresentableSampledLoop(RobotSystem& system, const Eigen::VectorXd& y0, const SimulationOptions& options);
+
 SimulationResult simulate(RobotSystem& system, const Eigen::VectorXd& qpos0, const Eigen::VectorXd& qvel0,
                           const SimulationOptions& options);
 

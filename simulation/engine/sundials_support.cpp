@@ -30,6 +30,12 @@ int JacobianCache::fill(double t, N_Vector y, N_Vector fy, N_Vector error_weight
   fresh_restart_ = false;
   if (reuse) {
     ++reuses_;
+  } else if (jacobian_) {
+    cached_.resize(n_, n_);
+    if (jacobian_(t, view(y), cached_) != 0) return -1;
+    ++evals_;
+    cached_time_ = t;
+    cached_mode_ = mode_;
   } else {
     const Eigen::Map<Eigen::VectorXd> yy = view(y), f0 = view(fy), w = view(error_weights);
     const double srur = std::sqrt(std::numeric_limits<double>::epsilon());

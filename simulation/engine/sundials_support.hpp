@@ -55,7 +55,9 @@ void check(int flag, const char* what);
 /// convergence failure, the library's own refresh schedule) gets a freshly computed one.
 class JacobianCache {
  public:
-  JacobianCache(int n, double max_age_s) : n_(n), max_age_s_(max_age_s), yp_(n), fp_(n) {}
+  /// jacobian: the right-hand side's own (Integrator::Jacobian); empty: difference quotients.
+  JacobianCache(int n, double max_age_s, Integrator::Jacobian jacobian)
+      : n_(n), max_age_s_(max_age_s), jacobian_(std::move(jacobian)), yp_(n), fp_(n) {}
   /// The integrator restarted in `mode`: the next request may reuse the cache.
   void restarted(long mode) {
     mode_ = mode;
@@ -65,11 +67,14 @@ class JacobianCache {
   /// right-hand side failed on a perturbed state.
   int fill(double t, N_Vector y, N_Vector fy, N_Vector error_weights, SUNMatrix jac, const Integrator::Rhs& rhs);
   long evaluations() const { return evals_; }
+  /// Evaluations by difference quotients (n right-hand sides each).
+  long differenceQuotientEvaluations() const { return jacobian_ ? 0 : evals_; }
   long reuses() const { return reuses_; }
 
  private:
   int n_;
   double max_age_s_;
+  Integrator::Jacobian jacobian_;
   Eigen::VectorXd yp_, fp_;
   Eigen::MatrixXd cached_;
   double cached_time_ = -std::numeric_limits<double>::infinity();

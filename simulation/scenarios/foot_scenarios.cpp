@@ -130,7 +130,7 @@ JointActuatorSpec footActuator(const std::string& joint) {
 
 RobotSetup footRobot() {
   RobotSetup r;
-  r.model = RobotModel::load("foot");
+  r.model = RobotModel::shared("foot");
   r.actuators = {footActuator("toe"), footActuator("ankle")};
   r.contact_sites = kContactSites;
   r.contact.reference_mass_kg = r.model->totalMass();

@@ -69,7 +69,16 @@ ScenarioRun runScenario(const Scenario& scenario, const ScenarioRunOptions& o) {
     run.sim = simulateMujoco(setup.robot, *setup.controller, setup.qpos0, setup.qvel0, setup.options);
   } else {
     RobotSystem system(setup.robot, *setup.controller);
-    run.sim = simulate(system, setup.qpos0, setup.qvel0, setup.options);
+    try {
+      run.sim = simulate(system, setup.qpos0, setup.qvel0, setup.options);
+    } catch (const ParameterError& e) {
+      // A bound the engine checks (requireRepresentableSampledLoop) fails for what the user set:
+      // name those parameters first, as typed.
+      if (o.overrides.empty()) throw;
+      std::string names;
+      for (const auto& [name, value] : o.overrides) names += (names.empty() ? "" : ", ") + name;
+      throw ParameterError(names, e.what());
+    }
   }
   run.evaluation = setup.evaluate(run.sim);
   run.pass = run.sim.complete;

@@ -17,7 +17,7 @@ const SpringTurkeyGeometry kGeometry;
 /// 18 N m at the knees. The velocity limit is ours (the thesis gives none): 20 rad/s.
 RobotSetup springTurkeyRobot(const ScenarioParameters& p) {
   RobotSetup r;
-  r.model = RobotModel::load("spring_turkey");
+  r.model = RobotModel::shared("spring_turkey");
   r.contact_sites = {"left_foot", "right_foot"};
   r.pitch_joint = "root_pitch";
   r.contact.stiffness_n_per_m = p.at("ground_stiffness").value;
