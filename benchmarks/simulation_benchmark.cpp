@@ -219,3 +219,26 @@ const bool kRegistered = [] {
 }();
 
 }  // namespace
+
+namespace {
+
+// Issue 10 part 3: sweeps and tuning build a scenario per point. Loading the MJCF from XML each
+// time against sharing the one immutable model (RobotModel::shared) and making a fresh mjData.
+void BM_ModelLoadFromXml(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(vmc::RobotModel::load("spring_turkey"));
+}
+void BM_ModelSharedWithFreshData(benchmark::State& state) {
+  for (auto _ : state) {
+    vmc::RobotData data(vmc::RobotModel::shared("spring_turkey"));
+    benchmark::DoNotOptimize(data.mj());
+  }
+}
+void BM_ScenarioBuildPerSweepPoint(benchmark::State& state) {
+  const vmc::Scenario& scenario = vmc::findScenario("stupid-walking");
+  for (auto _ : state) benchmark::DoNotOptimize(scenario.build(scenario.parameters()).controller.get());
+}
+BENCHMARK(BM_ModelLoadFromXml)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ModelSharedWithFreshData)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ScenarioBuildPerSweepPoint)->Unit(benchmark::kMillisecond);
+
+}  // namespace

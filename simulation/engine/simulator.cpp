@@ -11,7 +11,7 @@
 
 namespace vmc {
 
-std::string defaultIntegrator(ControlMode control) { return control == ControlMode::kContinuous ? "cvode-bdf" : "dirk-ark32"; }
+std::string defaultIntegrator(ControlMode control) { return control == ControlMode::kContinuous ? "cvode-bdf" : "dirk-esdirk43"; }
 
 long defaultStepBudget(double t_end_s) { return std::max(100000L, std::lround(100000.0 * t_end_s)); }
 

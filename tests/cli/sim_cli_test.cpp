@@ -88,6 +88,17 @@ TEST(SimCommand, BadInputIsOneLineNamingTheFieldAndLeavesNoFolder) {
                                          {"sim stupid-walking --set stride=abc", "stride"},
                                          {"sim knee-bends --set mean_height=0.7", "mean_height"},
                                          {"sim stupid-walking --actuator magic", "--actuator"},
+                                         {"sim stupid-walking --integrator rk4", "--integrator 'rk4'"},
+                                         {"sim stupid-walking --engine mujoco --integrator cvode-bdf", "--integrator"},
+                                         {"sim stupid-walking --timestep 0.0005", "--timestep"},
+                                         {"sim stupid-walking --engine mujoco --timestep 0.0003", "timestep"},
+                                         {"sim stupid-walking --atol=-1", "--atol"},
+                                         {"sim stupid-walking --rtol 0", "--rtol"},
+                                         {"sim stupid-walking --max-wall=-3", "--max-wall"},
+                                         {"sim stupid-walking --max-total-steps 0", "--max-total-steps"},
+                                         // Issue 9 case 7: each ran for minutes before.
+                                         {"sim foot-vmc --t-end 0.2 --ground-step 0.05:5", "--ground-step '0.05:5'"},
+                                         {"sim foot-ik --set kd_ankle_n_m_s_per_rad=1e12 --t-end 0.2", "kd_ankle_n_m_s_per_rad"},
                                          {"sim", "scenario"}}) {
     const CommandResult r = vmc(c.args + " --out " + out.string());
     EXPECT_EQ(r.exit_code, 2) << c.args << ": " << r.err;
@@ -95,6 +106,30 @@ TEST(SimCommand, BadInputIsOneLineNamingTheFieldAndLeavesNoFolder) {
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c.args << ": " << r.err;
     EXPECT_FALSE(fs::exists(out)) << c.args;
   }
+}
+
+TEST(SimCommand, WholeRunStepBudgetEndsTheRunWithExit3AndTheTraceKept) {
+  const fs::path out = scratch("budget");
+  const CommandResult r = vmc("sim foot-vmc --max-total-steps 400 --out " + out.string());
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("integrator failed at t = "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("budget of 400 integrator steps"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(out / "INCOMPLETE"));
+  EXPECT_TRUE(fs::exists(out / "trace.csv"));
+  fs::remove_all(out);
+}
+
+TEST(SimCommand, IntegratorAndTimestepAreChosenByNameAndReported) {
+  const CommandResult help = vmc("sim --help");
+  for (const char* name : {"cvode-bdf", "erk-bs32", "erk-dp54", "erk-verner65", "dirk-sdirk21", "dirk-ark32", "dirk-esdirk43"})
+    EXPECT_NE(help.out.find(name), std::string::npos) << name;
+  const CommandResult bdf = vmc("sim knee-bends --t-end 0.1 --json --integrator cvode-bdf --atol 1e-9");
+  ASSERT_EQ(bdf.exit_code, 1) << bdf.err;  // 0.1 s is too short for its criteria
+  EXPECT_EQ(nlohmann::json::parse(bdf.out)["integrator"]["name"], "cvode-bdf");
+  const CommandResult fine = vmc("sim knee-bends --t-end 0.1 --json --engine mujoco --timestep 0.0005");
+  const nlohmann::json j = nlohmann::json::parse(fine.out);
+  EXPECT_EQ(j["integrator"]["name"], "mujoco-euler");
+  EXPECT_EQ(j["integrator"]["steps"], 200);  // two MuJoCo steps per 1 ms control tick
 }
 
 TEST(SimCommand, ListShowsEveryScenarioWithItsParameters) {
