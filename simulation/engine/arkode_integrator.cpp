@@ -49,12 +49,11 @@ const StepperApi kArk{ARKStepSStolerances,   ARKStepSetUserData,         ARKStep
                       ARKStepGetCurrentStep, ARKStepGetNumSteps,         ARKStepGetNumErrTestFails,
                       ARKStepGetNumGEvals,   ARKStepGetErrWeights,       ARKStepGetReturnFlagName, ARKStepFree};
 
-class ArkodeRk : public Integrator {
+class ArkodeRk : public sundials::SundialsIntegrator {
  public:
   ArkodeRk(ArkodeMethod method, int n, int n_roots, Rhs rhs, Roots roots, const IntegratorOptions& options, Jacobian jacobian)
-      : method_(std::move(method)), api_(method_.implicit ? kArk : kErk), n_(n), n_roots_(n_roots), rhs_(std::move(rhs)),
-        roots_(std::move(roots)), options_(options), y_vec_(n, ctx_), weights_(n, ctx_),
-        jacobian_(n, options.jacobian_max_age_s, std::move(jacobian)), y_(Eigen::VectorXd::Zero(n)) {}
+      : SundialsIntegrator(n, n_roots, std::move(rhs), std::move(roots), options, std::move(jacobian)),
+        method_(std::move(method)), api_(method_.implicit ? kArk : kErk) {}
   ~ArkodeRk() override {
     if (mem_) api_.free(&mem_);
     if (solver_) SUNLinSolFree(solver_);
@@ -64,62 +63,18 @@ class ArkodeRk : public Integrator {
   std::string name() const override { return method_.name; }
   void restart(double t, const Eigen::VectorXd& y, long mode) override;
   Result advance(double t_out, bool stop_exactly, long max_steps) override;
-  const Eigen::VectorXd& state() const override { return y_; }
-  double time() const override { return t_; }
   IntegratorStats stats() const override;
 
  private:
   void create(double t);
-  static int rhsCallback(double t, N_Vector y, N_Vector ydot, void* self);
-  static int rootCallback(double t, N_Vector y, double* g, void* self);
-  static int jacobianCallback(double t, N_Vector y, N_Vector fy, SUNMatrix jac, void* self, N_Vector, N_Vector, N_Vector);
-  static void errorCallback(int code, const char* module, const char* function, char* msg, void* self);
+  void errorWeights(N_Vector w) override { api_.get_err_weights(mem_, w); }
 
   ArkodeMethod method_;
   const StepperApi& api_;
-  int n_, n_roots_;
-  Rhs rhs_;
-  Roots roots_;
-  IntegratorOptions options_;
-  sundials::Context ctx_;
-  sundials::Vector y_vec_, weights_;
   void* mem_ = nullptr;
   SUNMatrix matrix_ = nullptr;
   SUNLinearSolver solver_ = nullptr;
-  sundials::JacobianCache jacobian_;
-  Eigen::VectorXd y_;
-  double t_ = 0.0;
-  long restarts_ = 0;
-  std::string last_error_;
 };
-
-int ArkodeRk::rhsCallback(double t, N_Vector y, N_Vector ydot, void* self_ptr) {
-  auto* self = static_cast<ArkodeRk*>(self_ptr);
-  Eigen::Map<Eigen::VectorXd> out = view(ydot);
-  if (self->rhs_(t, view(y), out) != 0) return -1;  // unrecoverable: the caller explains why
-  if (!out.allFinite()) {
-    self->rhs_failure_ = "non-finite derivative (NaN or inf) at t = " + std::to_string(t) + " s";
-    return -1;
-  }
-  return 0;
-}
-
-int ArkodeRk::rootCallback(double t, N_Vector y, double* g, void* self_ptr) {
-  auto* self = static_cast<ArkodeRk*>(self_ptr);
-  Eigen::Map<Eigen::VectorXd> gg(g, self->n_roots_);
-  self->roots_(t, view(y), gg);
-  return 0;
-}
-
-int ArkodeRk::jacobianCallback(double t, N_Vector y, N_Vector fy, SUNMatrix jac, void* self_ptr, N_Vector, N_Vector, N_Vector) {
-  auto* self = static_cast<ArkodeRk*>(self_ptr);
-  self->api_.get_err_weights(self->mem_, self->weights_.get());
-  return self->jacobian_.fill(t, y, fy, self->weights_.get(), jac, self->rhs_);
-}
-
-void ArkodeRk::errorCallback(int, const char* module, const char* function, char* msg, void* self_ptr) {
-  static_cast<ArkodeRk*>(self_ptr)->last_error_ = std::string(module) + " " + function + ": " + msg;
-}
 
 void ArkodeRk::create(double t) {
   if (method_.implicit) {
@@ -142,11 +97,11 @@ void ArkodeRk::create(double t) {
     if (!mem_) throw std::runtime_error("ERKStep: out of memory");
     check(ERKStepSetTableNum(mem_, static_cast<ARKODE_ERKTableID>(method_.table)), "ERKStepSetTableNum");
   }
-  check(api_.set_user_data(mem_, this), "SetUserData");
+  check(api_.set_user_data(mem_, static_cast<SundialsIntegrator*>(this)), "SetUserData");
   check(api_.sstolerances(mem_, options_.relative_tolerance, options_.absolute_tolerance), "SStolerances");
   check(api_.set_max_num_steps(mem_, options_.max_steps_per_call), "SetMaxNumSteps");
   if (options_.max_step_s > 0.0) check(api_.set_max_step(mem_, options_.max_step_s), "SetMaxStep");
-  check(api_.set_err_handler(mem_, &errorCallback, this), "SetErrHandlerFn");
+  check(api_.set_err_handler(mem_, &errorCallback, static_cast<SundialsIntegrator*>(this)), "SetErrHandlerFn");
   if (n_roots_ > 0) {
     check(api_.root_init(mem_, n_roots_, &rootCallback), "RootInit");
     api_.set_no_inactive_root_warn(mem_);
@@ -178,8 +133,7 @@ Integrator::Result ArkodeRk::advance(double t_out, bool stop_exactly, long max_s
   if (stop_exactly) api_.set_stop_time(mem_, t_out);
   double t_reached = t_;
   const int flag = api_.evolve(mem_, t_out, y_vec_.get(), &t_reached, ARK_NORMAL);
-  y_ = view(y_vec_.get());
-  t_ = t_reached;
+  reached(t_reached);
   r.t = t_reached;
   if (flag == ARK_ROOT_RETURN) {
     r.status = Status::kRoot;
@@ -187,12 +141,7 @@ Integrator::Result ArkodeRk::advance(double t_out, bool stop_exactly, long max_s
     api_.get_root_info(mem_, r.roots.data());
   } else if (flag < 0) {
     r.status = Status::kFailed;
-    char* name = api_.get_return_flag_name(flag);  // allocated by ARKODE
-    std::string cause = rhs_failure_.empty() ? std::string(name) : rhs_failure_;
-    free(name);
-    if (flag == ARK_TOO_MUCH_WORK)
-      cause = "too much work: " + std::to_string(max_steps) + " steps without reaching the next output time (--max-steps)";
-    r.failure = cause + (last_error_.empty() ? "" : " [" + last_error_ + "]");
+    r.failure = failureText(api_.get_return_flag_name(flag), flag == ARK_TOO_MUCH_WORK, max_steps);
   }
   return r;
 }

@@ -1,6 +1,7 @@
 #include "simulation/engine/sundials_support.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 
 namespace vmc::sundials {
@@ -54,6 +55,43 @@ int JacobianCache::fill(double t, N_Vector y, N_Vector fy, N_Vector error_weight
   }
   for (int j = 0; j < n_; ++j) Eigen::Map<Eigen::VectorXd>(SUNDenseMatrix_Column(jac, j), n_) = cached_.col(j);
   return cached_.allFinite() ? 0 : -1;
+}
+
+int SundialsIntegrator::rhsCallback(double t, N_Vector y, N_Vector ydot, void* self_ptr) {
+  auto* self = static_cast<SundialsIntegrator*>(self_ptr);
+  Eigen::Map<Eigen::VectorXd> out = view(ydot);
+  if (self->rhs_(t, view(y), out) != 0) return -1;  // unrecoverable: the caller explains why
+  if (!out.allFinite()) {
+    self->rhs_failure_ = "non-finite derivative (NaN or inf) at t = " + std::to_string(t) + " s";
+    return -1;
+  }
+  return 0;
+}
+
+int SundialsIntegrator::rootCallback(double t, N_Vector y, double* g, void* self_ptr) {
+  auto* self = static_cast<SundialsIntegrator*>(self_ptr);
+  Eigen::Map<Eigen::VectorXd> gg(g, self->n_roots_);
+  self->roots_(t, view(y), gg);
+  return 0;
+}
+
+int SundialsIntegrator::jacobianCallback(double t, N_Vector y, N_Vector fy, SUNMatrix jac, void* self_ptr, N_Vector, N_Vector,
+                                         N_Vector) {
+  auto* self = static_cast<SundialsIntegrator*>(self_ptr);
+  self->errorWeights(self->weights_.get());
+  return self->jacobian_.fill(t, y, fy, self->weights_.get(), jac, self->rhs_);
+}
+
+void SundialsIntegrator::errorCallback(int, const char* module, const char* function, char* msg, void* self_ptr) {
+  static_cast<SundialsIntegrator*>(self_ptr)->last_error_ = std::string(module) + " " + function + ": " + msg;
+}
+
+std::string SundialsIntegrator::failureText(char* flag_name, bool too_much_work, long max_steps) const {
+  std::string cause = rhs_failure_.empty() ? std::string(flag_name) : rhs_failure_;
+  free(flag_name);  // allocated by the library
+  if (too_much_work)
+    cause = "too much work: " + std::to_string(max_steps) + " steps without reaching the next output time (--max-steps)";
+  return cause + (last_error_.empty() ? "" : " [" + last_error_ + "]");
 }
 
 }  // namespace vmc::sundials

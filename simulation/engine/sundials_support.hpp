@@ -82,4 +82,44 @@ class JacobianCache {
   bool fresh_restart_ = false;
 };
 
+/// What the CVODE and ARKODE integrators share: the user's functions and options, the state, the
+/// callbacks SUNDIALS calls (user data = this object) and the failure text.
+class SundialsIntegrator : public Integrator {
+ public:
+  const Eigen::VectorXd& state() const override { return y_; }
+  double time() const override { return t_; }
+
+ protected:
+  SundialsIntegrator(int n, int n_roots, Rhs rhs, Roots roots, const IntegratorOptions& options, Jacobian jacobian)
+      : n_(n), n_roots_(n_roots), rhs_(std::move(rhs)), roots_(std::move(roots)), options_(options), y_vec_(n, ctx_),
+        weights_(n, ctx_), jacobian_(n, options.jacobian_max_age_s, std::move(jacobian)), y_(Eigen::VectorXd::Zero(n)) {}
+
+  static int rhsCallback(double t, N_Vector y, N_Vector ydot, void* self);
+  static int rootCallback(double t, N_Vector y, double* g, void* self);
+  static int jacobianCallback(double t, N_Vector y, N_Vector fy, SUNMatrix jac, void* self, N_Vector, N_Vector, N_Vector);
+  static void errorCallback(int code, const char* module, const char* function, char* msg, void* self);
+  /// The library's error weights into w (for the difference-quotient increments).
+  virtual void errorWeights(N_Vector w) = 0;
+  /// Sets (t, y) from the library's vector after a call.
+  void reached(double t) {
+    y_ = view(y_vec_.get());
+    t_ = t;
+  }
+  /// Why a call failed: the right-hand side's own reason, else the library's flag name (freed
+  /// here); "too much work" says the step limit; the library's last message appended.
+  std::string failureText(char* flag_name, bool too_much_work, long max_steps) const;
+
+  int n_, n_roots_;
+  Rhs rhs_;
+  Roots roots_;
+  IntegratorOptions options_;
+  Context ctx_;
+  Vector y_vec_, weights_;
+  JacobianCache jacobian_;
+  Eigen::VectorXd y_;
+  double t_ = 0.0;
+  long restarts_ = 0;
+  std::string last_error_;
+};
+
 }  // namespace vmc::sundials
