@@ -69,8 +69,8 @@ GroundStep parseGroundStep(const std::string& text) {
 SimCommand::SimCommand(CLI::App& parent) {
   app_ = parent.add_subcommand(
       "sim",
-      "Run a scenario through the full nonlinear dynamics (MuJoCo model, SUNDIALS CVODE, compliant ground contact, "
-      "actuator states, 1 kHz sampled controller) and judge it by its criteria. Exit status: 0 every criterion "
+      "Run a scenario through the full nonlinear dynamics (MuJoCo model, SUNDIALS ARKODE or CVODE, compliant ground "
+      "contact, actuator states, 1 kHz sampled controller) and judge it by its criteria. Exit status: 0 every criterion "
       "passed, 1 a criterion failed, 3 the integrator failed (the trace so far is kept, marked INCOMPLETE), "
       "2 bad input.\n" + scenarioList());
   app_->add_option("scenario", scenario_, "scenario name (see --list)");
@@ -80,7 +80,7 @@ SimCommand::SimCommand(CLI::App& parent) {
   app_->add_option("--t-end", t_end_, "simulated time, s (default: the scenario's)")->check(CLI::PositiveNumber);
   app_->add_option("--actuator", actuator_, "every joint's actuator: ideal | sea | bandlimited (default: the scenario's)")
       ->check(CLI::IsMember({"ideal", "sea", "bandlimited"}));
-  app_->add_option("--engine", engine_, "cvode (our contact, CVODE BDF) | mujoco (MuJoCo's stepping and contacts, 1 ms) | "
+  app_->add_option("--engine", engine_, "cvode (our contact, SUNDIALS: see --integrator) | mujoco (MuJoCo's stepping and contacts, --timestep) | "
                                         "both (run both, metrics side by side)")
       ->check(CLI::IsMember({"cvode", "mujoco", "both"}));
   app_->add_option("--control", control_, "sampled (1 kHz zero-order hold, default) | continuous (inside the ODE)")

@@ -13,7 +13,7 @@ packages=(
   libgtest-dev libbenchmark-dev # tests and benchmarks
   libopenmpi-dev openmpi-bin    # distributed sweeps (mpirun)
   libnlopt-cxx-dev              # gain tuning
-  libsundials-dev               # CVODE: the simulations' integrator
+  libsundials-dev               # CVODE and ARKODE: the simulations' integrators
   libmujoco-dev                 # rigid-body dynamics behind the simulations (MJCF models)
 )
 
