@@ -122,7 +122,7 @@ RobotData::RobotData(std::shared_ptr<const RobotModel> model)
 }
 RobotData::~RobotData() { mj_deleteData(d_); }
 
-void RobotData::setState(Eigen::Ref<const Eigen::VectorXd> qpos, Eigen::Ref<const Eigen::VectorXd> qvel) {
+void RobotData::setState(Eigen::Ref<const Eigen::VectorXd> qpos, Eigen::Ref<const Eigen::VectorXd> qvel, bool dynamics) {
   const mjModel* m = model_->mj();
   Eigen::Map<Eigen::VectorXd>(d_->qpos, m->nq) = qpos;
   Eigen::Map<Eigen::VectorXd>(d_->qvel, m->nv) = qvel;
@@ -131,6 +131,7 @@ void RobotData::setState(Eigen::Ref<const Eigen::VectorXd> qpos, Eigen::Ref<cons
     // (lights, tendons, transmission, collision, constraint rows) would only cost time.
     mj_kinematics(m, d_);
     mj_comPos(m, d_);
+    if (!dynamics) return;
     mj_crb(m, d_);
     mj_factorM(m, d_);
     mj_comVel(m, d_);

@@ -88,8 +88,10 @@ class RobotData {
 
   /// Sets qpos/qvel and computes position- and velocity-dependent quantities (kinematics, com,
   /// mass matrix factor, bias forces): after this, Jacobians, sitePosition and massMatrix are valid.
-  /// Allocates nothing.
-  void setState(Eigen::Ref<const Eigen::VectorXd> qpos, Eigen::Ref<const Eigen::VectorXd> qvel);
+  /// Allocates nothing. dynamics = false (unconstrained models): kinematics and com only, enough
+  /// for positions and Jacobians (contact gaps, velocities, sensors), not for the mass matrix or
+  /// bias forces; about half the cost.
+  void setState(Eigen::Ref<const Eigen::VectorXd> qpos, Eigen::Ref<const Eigen::VectorXd> qvel, bool dynamics = true);
   /// qacc = M^-1 (qfrc_applied - bias) for generalized forces (nv), after setState.
   Eigen::VectorXd accelerations(const Eigen::VectorXd& generalized_force);
   /// The same into mj()->qacc, allocating nothing.

@@ -78,10 +78,10 @@ Eigen::VectorXd RobotSystem::recentre(const Eigen::VectorXd& y) {
   return out;
 }
 
-void RobotSystem::setKinematics(ConstState y) {
+void RobotSystem::setKinematics(ConstState y, bool dynamics) {
   scratch_qpos_ = anchor_;
   mj_integratePos(model().mj(), scratch_qpos_.data(), y.data(), 1.0);  // the offset is y's head
-  data_.setState(scratch_qpos_, y.segment(nv_, nv_));
+  data_.setState(scratch_qpos_, y.segment(nv_, nv_), dynamics);
 }
 
 double RobotSystem::computeContactForces(const Eigen::VectorXd& qvel, Eigen::VectorXd* force) {
@@ -261,7 +261,7 @@ void RobotSystem::stiffJacobian(double t, ConstState y, const Command& held, Eig
 }
 
 void RobotSystem::roots(double, ConstState y, Eigen::Ref<Eigen::VectorXd> g) {
-  setKinematics(y);
+  setKinematics(y, /*dynamics=*/false);
   scratch_qvel_ = y.segment(nv_, nv_);
   computeContactForces(scratch_qvel_, nullptr);
   for (size_t c = 0; c < contact_forces_.size(); ++c) {
@@ -271,7 +271,7 @@ void RobotSystem::roots(double, ConstState y, Eigen::Ref<Eigen::VectorXd> g) {
 }
 
 long RobotSystem::contactMode(double, ConstState y) {
-  setKinematics(y);
+  setKinematics(y, /*dynamics=*/false);
   scratch_qvel_ = y.segment(nv_, nv_);
   computeContactForces(scratch_qvel_, nullptr);
   long mode = 0;
@@ -287,7 +287,7 @@ double RobotSystem::jointInertia(int actuator_index, ConstState y) {
 }
 
 Sensors RobotSystem::sensors(double t, ConstState y) {
-  setKinematics(y);
+  setKinematics(y, /*dynamics=*/false);
   return sensor_map_.read(data_.mj(), t, contactForces());
 }
 

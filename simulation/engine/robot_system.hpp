@@ -106,8 +106,9 @@ class RobotSystem {
   long contactMode(double t, ConstState y);
 
  private:
-  /// MuJoCo's position and velocity stages at y (qpos = anchor (+) offset into scratch_qpos_).
-  void setKinematics(ConstState y);
+  /// MuJoCo's position and velocity stages at y (qpos = anchor (+) offset into scratch_qpos_);
+  /// dynamics = false: positions, velocities and Jacobians only (RobotData::setState).
+  void setKinematics(ConstState y, bool dynamics = true);
   /// Contact forces into contact_forces_ (after setKinematics); with generalized force and power
   /// accumulated into `force` / returned when force is given.
   double computeContactForces(const Eigen::VectorXd& qvel, Eigen::VectorXd* force);
