@@ -194,7 +194,7 @@ void workPrecision(benchmark::State& state, const std::string& scenario, const C
 
 std::string tolText(double v) {
   char s[16];
-  std::snprintf(s, sizeof s, "%.0e", v);
+  std::snprintf(s, sizeof s, "%g", v);
   return s;
 }
 
