@@ -3,6 +3,7 @@
 #include <array>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <mutex>
 #include <stdexcept>
 
@@ -43,8 +44,40 @@ std::shared_ptr<const RobotModel> RobotModel::load(const std::string& name_or_pa
   // Our own ground contact replaces MuJoCo's solver; with contacts off and no other constraints,
   // qacc = M^-1 (qfrc_applied - qfrc_bias) to round-off.
   if (!mujoco_contacts) m->opt.disableflags |= mjDSBL_CONTACT;
-  m->opt.enableflags |= mjENBL_ENERGY;
+  // mjENBL_ENERGY stays off: the energy audit computes its own terms, and MuJoCo's would cost
+  // time in every right-hand-side evaluation.
   return std::shared_ptr<const RobotModel>(new RobotModel(m, path));
+}
+
+std::shared_ptr<const RobotModel> RobotModel::shared(const std::string& name_or_path, bool mujoco_contacts) {
+  namespace fs = std::filesystem;
+  const fs::path path = fs::weakly_canonical(resolveModelPath(name_or_path));
+  std::error_code ec;
+  const auto modified = fs::last_write_time(path, ec);
+  const std::string key = path.string() + (mujoco_contacts ? "|contacts" : "|") +
+                          std::to_string(modified.time_since_epoch().count());
+  static std::mutex cache_mutex;
+  static std::map<std::string, std::shared_ptr<const RobotModel>> cache;
+  const std::lock_guard<std::mutex> lock(cache_mutex);
+  auto it = cache.find(key);
+  if (it == cache.end()) it = cache.emplace(key, load(path.string(), mujoco_contacts)).first;
+  return it->second;
+}
+
+std::shared_ptr<const RobotModel> RobotModel::withNativeStepping(double timestep_s) const {
+  mjModel* m = mj_copyModel(nullptr, m_);
+  if (!m) throw std::runtime_error("MuJoCo could not copy the model " + path_);
+  m->opt.timestep = timestep_s;
+  m->opt.integrator = mjINT_EULER;
+  return std::shared_ptr<const RobotModel>(new RobotModel(m, path_));
+}
+
+RobotModel::RobotModel(mjModel* m, std::string path) : m_(m), path_(std::move(path)) {
+  bool limits = false;
+  for (int j = 0; j < m->njnt; ++j) limits = limits || m->jnt_limited[j];
+  for (int v = 0; v < m->nv; ++v) limits = limits || m->dof_frictionloss[v] > 0.0;
+  unconstrained_ = (m->opt.disableflags & (mjDSBL_CONTACT | mjDSBL_CONSTRAINT)) && m->neq == 0 && m->ntendon == 0 &&
+                   m->nu == 0 && !limits;
 }
 
 RobotModel::~RobotModel() { mj_deleteModel(m_); }
@@ -83,28 +116,54 @@ std::vector<ContactPointSpec> RobotModel::contactPoints(const std::vector<std::s
   return out;
 }
 
-RobotData::RobotData(std::shared_ptr<const RobotModel> model) : model_(std::move(model)), d_(mj_makeData(model_->mj())) {
+RobotData::RobotData(std::shared_ptr<const RobotModel> model)
+    : model_(std::move(model)), d_(mj_makeData(model_->mj())), smooth_force_(model_->nv()) {
   if (!d_) throw std::runtime_error("MuJoCo could not allocate data for " + model_->path());
 }
 RobotData::~RobotData() { mj_deleteData(d_); }
 
-void RobotData::setState(const Eigen::VectorXd& qpos, const Eigen::VectorXd& qvel) {
+void RobotData::setState(Eigen::Ref<const Eigen::VectorXd> qpos, Eigen::Ref<const Eigen::VectorXd> qvel, bool dynamics) {
   const mjModel* m = model_->mj();
   Eigen::Map<Eigen::VectorXd>(d_->qpos, m->nq) = qpos;
   Eigen::Map<Eigen::VectorXd>(d_->qvel, m->nv) = qvel;
+  if (model_->unconstrained()) {
+    // The stages mj_fwdPosition / mj_fwdVelocity run that matter without constraints; the rest
+    // (lights, tendons, transmission, collision, constraint rows) would only cost time.
+    mj_kinematics(m, d_);
+    mj_comPos(m, d_);
+    if (!dynamics) return;
+    mj_crb(m, d_);
+    mj_factorM(m, d_);
+    mj_comVel(m, d_);
+    mj_passive(m, d_);
+    mj_rne(m, d_, 0, d_->qfrc_bias);
+    return;
+  }
   mj_fwdPosition(m, d_);  // kinematics, com, crb + factorM
   mj_fwdVelocity(m, d_);  // bias forces (rne with zero acceleration)
 }
 
 Eigen::VectorXd RobotData::accelerations(const Eigen::VectorXd& generalized_force) {
+  computeAccelerations(generalized_force);
+  return Eigen::Map<const Eigen::VectorXd>(d_->qacc, model_->nv());
+}
+
+void RobotData::computeAccelerations(Eigen::Ref<const Eigen::VectorXd> generalized_force) {
   const mjModel* m = model_->mj();
+  if (model_->unconstrained()) {
+    // mj_fwdAcceleration + mj_fwdConstraint with nothing to constrain: qacc = M^-1 qfrc_smooth.
+    const int nv = m->nv;
+    smooth_force_ = generalized_force + Eigen::Map<const Eigen::VectorXd>(d_->qfrc_passive, nv) -
+                    Eigen::Map<const Eigen::VectorXd>(d_->qfrc_bias, nv);
+    mj_solveM(m, d_, d_->qacc, smooth_force_.data(), 1);
+    return;
+  }
   Eigen::Map<Eigen::VectorXd>(d_->qfrc_applied, m->nv) = generalized_force;
   mju_zero(d_->xfrc_applied, 6 * m->nbody);  // never cleared by MuJoCo
   mju_zero(d_->ctrl, m->nu);
   mj_fwdActuation(m, d_);
   mj_fwdAcceleration(m, d_);
   mj_fwdConstraint(m, d_);  // no active constraints: qacc = qacc_smooth
-  return Eigen::Map<const Eigen::VectorXd>(d_->qacc, m->nv);
 }
 
 Eigen::MatrixXd RobotData::massMatrix() const {

@@ -28,13 +28,25 @@ class RobotModel {
   /// Loads an MJCF file. `name_or_path` is a path, or the stem of a file in the models folder
   /// (models/robots, or $VMC_MODELS_DIR), e.g. "spring_turkey". Throws std::runtime_error with
   /// MuJoCo's message when the file does not load.
+  /// The model is the caller's own: a test may modify it through const_cast before sharing it.
   static std::shared_ptr<const RobotModel> load(const std::string& name_or_path, bool mujoco_contacts = false);
+  /// The one immutable model of this file (same path, same flags, same modification time) for
+  /// every caller in the process, loaded on first use: Pinocchio's shared Model. Sweeps and
+  /// tuning stop re-reading the XML at every point (each run keeps its own RobotData). Never
+  /// modify it; load() gives a private copy.
+  static std::shared_ptr<const RobotModel> shared(const std::string& name_or_path, bool mujoco_contacts = false);
+  /// A private copy (mj_copyModel, no XML) with MuJoCo's own stepping set: timestep and Euler.
+  std::shared_ptr<const RobotModel> withNativeStepping(double timestep_s) const;
   ~RobotModel();
   RobotModel(const RobotModel&) = delete;
   RobotModel& operator=(const RobotModel&) = delete;
 
   const mjModel* mj() const { return m_; }
   const std::string& path() const { return path_; }
+  /// No constraint can act (contacts off, no equality, joint limit, friction loss, tendon or MuJoCo
+  /// actuator): qacc = M^-1 (qfrc_applied + passive - bias) exactly, and RobotData evaluates only
+  /// the stages that need (kinematics, com, crb, factorM, com velocities, passive, rne).
+  bool unconstrained() const { return unconstrained_; }
   int nq() const { return m_->nq; }
   int nv() const { return m_->nv; }
   double totalMass() const;
@@ -53,9 +65,10 @@ class RobotModel {
   std::vector<ContactPointSpec> contactPoints(const std::vector<std::string>& sites) const;
 
  private:
-  RobotModel(mjModel* m, std::string path) : m_(m), path_(std::move(path)) {}
+  RobotModel(mjModel* m, std::string path);
   mjModel* m_;
   std::string path_;
+  bool unconstrained_ = false;
 };
 
 /// Directory holding the MJCF models: $VMC_MODELS_DIR if set, else the source tree's models/robots.
@@ -75,9 +88,14 @@ class RobotData {
 
   /// Sets qpos/qvel and computes position- and velocity-dependent quantities (kinematics, com,
   /// mass matrix factor, bias forces): after this, Jacobians, sitePosition and massMatrix are valid.
-  void setState(const Eigen::VectorXd& qpos, const Eigen::VectorXd& qvel);
+  /// Allocates nothing. dynamics = false (unconstrained models): kinematics and com only, enough
+  /// for positions and Jacobians (contact gaps, velocities, sensors), not for the mass matrix or
+  /// bias forces; about half the cost.
+  void setState(Eigen::Ref<const Eigen::VectorXd> qpos, Eigen::Ref<const Eigen::VectorXd> qvel, bool dynamics = true);
   /// qacc = M^-1 (qfrc_applied - bias) for generalized forces (nv), after setState.
   Eigen::VectorXd accelerations(const Eigen::VectorXd& generalized_force);
+  /// The same into mj()->qacc, allocating nothing.
+  void computeAccelerations(Eigen::Ref<const Eigen::VectorXd> generalized_force);
 
   Eigen::MatrixXd massMatrix() const;                   ///< H(q), nv x nv (after setState)
   Eigen::VectorXd biasForces() const;                   ///< C(q, qd) qd + g(q) (after setState)
@@ -90,6 +108,7 @@ class RobotData {
  private:
   std::shared_ptr<const RobotModel> model_;
   mjData* d_;
+  Eigen::VectorXd smooth_force_;  ///< scratch: qfrc_applied + passive - bias
 };
 
 }  // namespace vmc

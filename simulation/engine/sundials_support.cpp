@@ -1,0 +1,97 @@
+#include "simulation/engine/sundials_support.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <stdexcept>
+
+namespace vmc::sundials {
+
+Context::Context() {
+#if SUNDIALS_VERSION_MAJOR >= 7
+  check(SUNContext_Create(SUN_COMM_NULL, &ctx_), "SUNContext_Create");
+#else
+  check(SUNContext_Create(nullptr, &ctx_), "SUNContext_Create");
+#endif
+}
+
+Context::~Context() { SUNContext_Free(&ctx_); }
+
+Vector::Vector(int n, const Context& ctx) : v_(N_VNew_Serial(n, ctx.get())) {
+  if (!v_) throw std::runtime_error("SUNDIALS: out of memory for a vector of " + std::to_string(n));
+}
+
+Vector::~Vector() { N_VDestroy(v_); }
+
+void check(int flag, const char* what) {
+  if (flag < 0) throw std::runtime_error(std::string("SUNDIALS setup failed in ") + what + " (flag " + std::to_string(flag) + ")");
+}
+
+int JacobianCache::fill(double t, N_Vector y, N_Vector fy, N_Vector error_weights, SUNMatrix jac, const Integrator::Rhs& rhs) {
+  const bool reuse = fresh_restart_ && cached_mode_ == mode_ && t - cached_time_ < max_age_s_ && cached_.size() > 0;
+  fresh_restart_ = false;
+  if (reuse) {
+    ++reuses_;
+  } else if (jacobian_) {
+    cached_.resize(n_, n_);
+    if (jacobian_(t, view(y), cached_) != 0) return -1;
+    ++evals_;
+    cached_time_ = t;
+    cached_mode_ = mode_;
+  } else {
+    const Eigen::Map<Eigen::VectorXd> yy = view(y), f0 = view(fy), w = view(error_weights);
+    const double srur = std::sqrt(std::numeric_limits<double>::epsilon());
+    cached_.resize(n_, n_);
+    yp_ = yy;
+    for (int j = 0; j < n_; ++j) {
+      const double inc = srur * std::max(std::abs(yy(j)), 1.0 / w(j));
+      yp_(j) = yy(j) + inc;
+      if (rhs(t, yp_, fp_) != 0) return -1;
+      cached_.col(j) = (fp_ - f0) / inc;
+      yp_(j) = yy(j);
+    }
+    ++evals_;
+    cached_time_ = t;
+    cached_mode_ = mode_;
+  }
+  for (int j = 0; j < n_; ++j) Eigen::Map<Eigen::VectorXd>(SUNDenseMatrix_Column(jac, j), n_) = cached_.col(j);
+  return cached_.allFinite() ? 0 : -1;
+}
+
+int SundialsIntegrator::rhsCallback(double t, N_Vector y, N_Vector ydot, void* self_ptr) {
+  auto* self = static_cast<SundialsIntegrator*>(self_ptr);
+  Eigen::Map<Eigen::VectorXd> out = view(ydot);
+  if (self->rhs_(t, view(y), out) != 0) return -1;  // unrecoverable: the caller explains why
+  if (!out.allFinite()) {
+    self->rhs_failure_ = "non-finite derivative (NaN or inf) at t = " + std::to_string(t) + " s";
+    return -1;
+  }
+  return 0;
+}
+
+int SundialsIntegrator::rootCallback(double t, N_Vector y, double* g, void* self_ptr) {
+  auto* self = static_cast<SundialsIntegrator*>(self_ptr);
+  Eigen::Map<Eigen::VectorXd> gg(g, self->n_roots_);
+  self->roots_(t, view(y), gg);
+  return 0;
+}
+
+int SundialsIntegrator::jacobianCallback(double t, N_Vector y, N_Vector fy, SUNMatrix jac, void* self_ptr, N_Vector, N_Vector,
+                                         N_Vector) {
+  auto* self = static_cast<SundialsIntegrator*>(self_ptr);
+  self->errorWeights(self->weights_.get());
+  return self->jacobian_.fill(t, y, fy, self->weights_.get(), jac, self->rhs_);
+}
+
+void SundialsIntegrator::errorCallback(int, const char* module, const char* function, char* msg, void* self_ptr) {
+  static_cast<SundialsIntegrator*>(self_ptr)->last_error_ = std::string(module) + " " + function + ": " + msg;
+}
+
+std::string SundialsIntegrator::failureText(char* flag_name, bool too_much_work, long max_steps) const {
+  std::string cause = rhs_failure_.empty() ? std::string(flag_name) : rhs_failure_;
+  free(flag_name);  // allocated by the library
+  if (too_much_work)
+    cause = "too much work: " + std::to_string(max_steps) + " steps without reaching the next output time (--max-steps)";
+  return cause + (last_error_.empty() ? "" : " [" + last_error_ + "]");
+}
+
+}  // namespace vmc::sundials
