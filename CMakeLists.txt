@@ -19,6 +19,18 @@ find_package(Boost REQUIRED COMPONENTS iostreams filesystem system)
 
 add_compile_options(-Wall -Wextra)
 
+# File safety: output folders (staging, safe replace, locks), checked writes, CSV. Every writer
+# goes through it. The version (project(VERSION) above) is generated into vmc_version.hpp.
+configure_file(cmake/vmc_version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/vmc_version.hpp @ONLY)
+add_library(vmc_io
+  io/checked_write.cpp
+  io/csv.cpp
+  io/file_lock.cpp
+  io/output_directory.cpp
+  io/output_path.cpp
+)
+target_include_directories(vmc_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
+
 # Linear-systems core and the chapter 6-8 realisability analysis.
 add_library(vmc_analysis
   analysis/lti/polynomial.cpp
@@ -61,6 +73,7 @@ add_library(vmc_sweeps
   sweeps/sweep_spec.cpp
   sweeps/analyze_job.cpp
   sweeps/sweep_runner.cpp
+  sweeps/sweep_record.cpp
   sweeps/process_group.cpp
   sweeps/tuning.cpp
   sweeps/evaluation_job.cpp
@@ -68,7 +81,7 @@ add_library(vmc_sweeps
 target_include_directories(vmc_sweeps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 find_package(NLopt REQUIRED)
-target_link_libraries(vmc_sweeps PUBLIC vmc_analysis vmc_simulation tomlplusplus::tomlplusplus CLI11::CLI11 Threads::Threads NLopt::nlopt)
+target_link_libraries(vmc_sweeps PUBLIC vmc_io vmc_analysis vmc_simulation tomlplusplus::tomlplusplus CLI11::CLI11 Threads::Threads NLopt::nlopt)
 if(MPI_CXX_FOUND)
   target_link_libraries(vmc_sweeps PUBLIC MPI::MPI_CXX)
   target_compile_definitions(vmc_sweeps PRIVATE VMC_WITH_MPI)
@@ -93,7 +106,7 @@ target_compile_definitions(vmc_simulation PUBLIC VMC_DEFAULT_MODELS_DIR="${CMAKE
 file(GLOB VMC_OUTPUT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plots/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/reports/*.cpp)
 add_library(vmc_output ${VMC_OUTPUT_SOURCES})
 target_include_directories(vmc_output PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(vmc_output PUBLIC vmc_analysis vmc_virtual_models vmc_sweeps vmc_simulation nlohmann_json::nlohmann_json Boost::iostreams Boost::filesystem Boost::system)
+target_link_libraries(vmc_output PUBLIC vmc_io vmc_analysis vmc_virtual_models vmc_sweeps vmc_simulation nlohmann_json::nlohmann_json Boost::iostreams Boost::filesystem Boost::system)
 
 # Command-line front end.
 file(GLOB VMC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)

@@ -1,12 +1,12 @@
 #include "cli/analyze_command.hpp"
 
-#include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include "analysis/realisability/realisability_report.hpp"
 #include "plots/analysis_plots.hpp"
 #include "reports/analysis_report.hpp"
-#include "reports/output_directory.hpp"
+#include "io/checked_write.hpp"
 
 namespace vmc::cli {
 
@@ -24,16 +24,18 @@ AnalyzeCommand::AnalyzeCommand(CLI::App& parent) {
 int AnalyzeCommand::run() {
   const ProblemConfig config = flags_->resolve();
   const LinearVmcProblem problem = config.build();
+  std::optional<OutputDirectory> out = openOutput(out_dir_);
   const RealisabilityReport report = analyzeRealisability(problem, config["wb"], config["wenv"]);
   const nlohmann::json json = analysisJson(report, config.relevantValues(), config.actuator);
-  if (json_) std::cout << json.dump(2) << "\n";
-  else printAnalysisTable(std::cout, report, config.relevantValues(), config.actuator);
-  if (!out_dir_.empty()) {
-    OutputDirectory out(out_dir_);
-    std::ofstream(out.file("analysis.json")) << json.dump(2) << "\n";
-    writeAnalysisPlots(out, problem, report);
-    out.commit();
-    std::cerr << "vmc analyze: wrote results and plots to " << out.target().string() << "\n";
+  std::ostringstream text;
+  if (json_) text << json.dump(2) << "\n";
+  else printAnalysisTable(text, report, config.relevantValues(), config.actuator);
+  writeStdout(text.str());
+  if (out) {
+    out->writeFile("analysis.json", json.dump(2) + "\n");
+    writeAnalysisPlots(*out, problem, report);
+    out->commit();
+    std::cerr << "vmc analyze: wrote results and plots to " << out->target().string() << "\n";
   }
   return 0;
 }

@@ -1,7 +1,12 @@
 #pragma once
 // A subcommand of `vmc`: registers its options on construction, runs when selected.
 
+#include <optional>
+#include <string>
+
 #include <CLI/CLI.hpp>
+
+#include "io/output_directory.hpp"
 
 namespace vmc::cli {
 
@@ -14,6 +19,13 @@ class Command {
   virtual int run() = 0;
 
  protected:
+  /// The output folder of `option` (when given: an empty value is given, and refused), checked
+  /// and locked now, so call it before any long work (io/output_directory.hpp says what it checks).
+  std::optional<OutputDirectory> openOutput(const std::string& typed, const std::string& option = "--out") const {
+    if (app_->count(option) == 0) return std::nullopt;
+    return std::optional<OutputDirectory>(std::in_place, typed, option);
+  }
+
   CLI::App* app_ = nullptr;
 };
 

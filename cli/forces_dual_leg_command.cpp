@@ -1,11 +1,12 @@
 #include "cli/forces_dual_leg_command.hpp"
 
 #include <iomanip>
-#include <iostream>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "cli/vector_option.hpp"
+#include "io/checked_write.hpp"
 #include "models/mechanisms/planar_legs.hpp"
 #include "models/parameter_error.hpp"
 
@@ -42,17 +43,19 @@ int DualLegCommand::run() {
                         {"singular", !r.singularity.empty()},
                         {"singularity", r.singularity},
                         {"units", "forces N, moments and torques N m"}};
-    std::cout << j.dump() << "\n";
+    writeStdout(j.dump() + "\n");
     return 0;
   }
-  std::cout << std::setprecision(6) << "Dual leg (thesis 3.8-3.17), L1 = " << tibia_ << " m, L2 = " << femur_ << " m\n"
+  std::ostringstream text;
+  text << std::setprecision(6) << "Dual leg (thesis 3.8-3.17), L1 = " << tibia_ << " m, L2 = " << femur_ << " m\n"
             << "  left  leg force  f_x = " << r.leg_forces(0) << " N, f_z = " << r.leg_forces(1)
             << " N, f_theta = " << r.leg_forces(2) << " N m\n"
             << "  right leg force  f_x = " << r.leg_forces(3) << " N, f_z = " << r.leg_forces(4)
             << " N, f_theta = " << r.leg_forces(5) << " N m\n"
             << "  torques  left knee " << r.torques(0) << ", left hip " << r.torques(1) << ", right knee "
             << r.torques(2) << ", right hip " << r.torques(3) << " N m (ankles limp: 0)\n";
-  if (!r.singularity.empty()) std::cout << "  SINGULAR: " << r.singularity << "\n";
+  if (!r.singularity.empty()) text << "  SINGULAR: " << r.singularity << "\n";
+  writeStdout(text.str());
   return 0;
 }
 

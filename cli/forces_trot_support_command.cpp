@@ -1,10 +1,11 @@
 #include "cli/forces_trot_support_command.hpp"
 
 #include <cstdio>
-#include <iostream>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
+#include "io/checked_write.hpp"
 #include "models/parameter_error.hpp"
 
 namespace vmc::cli {
@@ -104,10 +105,10 @@ int TrotSupportCommand::run() {
     j["torques"] = array6(r.torques.head<3>(), r.torques.tail<3>());
     j["pseudo_pitch"] = r.pseudo_pitch;
     j["height"] = r.height;
-    std::cout << j.dump() << "\n";
+    writeStdout(j.dump() + "\n");
     return 0;
   }
-  std::ostream& o = std::cout;
+  std::ostringstream o;
   o << "trot support, legs " << front << " (front) + " << hind << " (hind); body frame x forward, y left, z up\n";
   o << "rhs of eq 17: F_x - M g sin(phi_y) = " << r.rhs(0) << " N, F_z + M g cos(phi_y) = " << r.rhs(1)
     << " N, T = (" << r.rhs(2) << ", " << r.rhs(3) << ", " << r.rhs(4) << ") N m\n\n";
@@ -124,6 +125,7 @@ int TrotSupportCommand::run() {
   o << "det Q            " << fmt(r.det_q) << " m^2\n";
   o << "pseudo pitch     " << fmt(r.pseudo_pitch) << " rad (eq 20)\n";
   o << "height           " << fmt(r.height) << " m (eq 21)\n";
+  writeStdout(o.str());
   return 0;
 }
 

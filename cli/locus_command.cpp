@@ -1,14 +1,14 @@
 #include "cli/locus_command.hpp"
 
-#include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include "analysis/loci/parameter_locus.hpp"
 #include "analysis/realisability/closed_loop.hpp"
 #include "models/parameter_error.hpp"
 #include "plots/analysis_plots.hpp"
 #include "reports/analysis_report.hpp"
-#include "reports/output_directory.hpp"
+#include "io/checked_write.hpp"
 
 namespace vmc::cli {
 
@@ -43,20 +43,22 @@ int LocusCommand::run() {
   };
   poles_at(from_);  // both ends must be valid parameter values: fail before any work
   poles_at(to_);
+  std::optional<OutputDirectory> out = openOutput(out_dir_);
   LocusOptions options;
   options.from = from_;
   options.to = to_;
   options.max_move_fraction = max_move_;
   const Locus locus = computeLocus(poles_at, options);
   const nlohmann::json json = locusJson(locus, param_, from_, to_);
-  if (json_) std::cout << json.dump() << "\n";
-  else printLocusTable(std::cout, locus, param_, from_, to_);
-  if (!out_dir_.empty()) {
-    OutputDirectory out(out_dir_);
-    std::ofstream(out.file("locus.json")) << json.dump() << "\n";
-    writeLocusPlots(out, locus, param_);
-    out.commit();
-    std::cerr << "vmc locus: wrote results and plots to " << out.target().string() << "\n";
+  std::ostringstream text;
+  if (json_) text << json.dump() << "\n";
+  else printLocusTable(text, locus, param_, from_, to_);
+  writeStdout(text.str());
+  if (out) {
+    out->writeFile("locus.json", json.dump() + "\n");
+    writeLocusPlots(*out, locus, param_);
+    out->commit();
+    std::cerr << "vmc locus: wrote results and plots to " << out->target().string() << "\n";
   }
   return 0;
 }

@@ -12,11 +12,37 @@
 #include "cli/sim_command.hpp"
 #include "cli/sweep_command.hpp"
 #include "cli/tune_command.hpp"
+#include "io/checked_write.hpp"
+#include "io/io_error.hpp"
 #include "models/parameter_error.hpp"
+#include "vmc_version.hpp"
+
+namespace {
+
+/// Everything on stdout must have reached it: a full disk or /dev/full fails at the last flush.
+/// (A command that failed has said why already, a failed write to stdout included.)
+int checkedExit(int code) {
+  const std::string failure = vmc::stdoutFailure();
+  if (failure.empty() || code != 0) return code;
+  std::cerr << "vmc: error: " << failure << "\n";
+  return 1;
+}
+
+int run(int argc, char** argv);
+
+}  // namespace
 
 int main(int argc, char** argv) {
+  vmc::installCheckedStdout();
+  return checkedExit(run(argc, argv));
+}
+
+namespace {
+
+int run(int argc, char** argv) {
   CLI::App app{"vmc: design and analyse virtual model control of legged robots under real actuator limits "
                "(Pratt 1995). Run `vmc COMMAND --help` for each command's options."};
+  app.set_version_flag("--version", std::string("vmc ") + vmc::kVersion, "print the version of vmc and exit");
   app.require_subcommand(1);
   std::vector<std::unique_ptr<vmc::cli::Command>> commands;
   commands.push_back(std::make_unique<vmc::cli::AnalyzeCommand>(app));
@@ -38,6 +64,8 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::cerr << "vmc: error: " << e.what() << " (see vmc --help)\n";
     return 2;
@@ -52,6 +80,9 @@ int main(int argc, char** argv) {
     } catch (const vmc::ParameterError& e) {
       std::cerr << "vmc " << name << ": error: " << e.what() << "\n";
       return 2;
+    } catch (const vmc::IoError& e) {  // a failed write: the path (or stdout) and the cause
+      std::cerr << "vmc " << name << ": error: " << e.what() << "\n";
+      return 1;
     } catch (const std::exception& e) {
       std::cerr << "vmc " << name << ": failed: " << e.what() << "\n";
       return 1;
@@ -59,3 +90,5 @@ int main(int argc, char** argv) {
   }
   return 2;
 }
+
+}  // namespace

@@ -1,13 +1,14 @@
 #include "cli/saturation_command.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "cli/vector_option.hpp"
+#include "io/checked_write.hpp"
 #include "models/mechanisms/planar_legs.hpp"
 #include "plots/plot_writer.hpp"
 #include "reports/json_numbers.hpp"
@@ -65,6 +66,7 @@ int SaturationSingleLegCommand::run() {
   } catch (const SingularConfiguration& e) {
     throw ParameterError("joints", e.what());
   }
+  std::optional<OutputDirectory> out = openOutput(out_dir_);
   const LegTorqueLimits tau{limits(0), limits(1)};
   const double alpha = largestForceAlong(map.torque_map, limits, direction.normalized());
   nlohmann::json vertices = nlohmann::json::array();
@@ -81,20 +83,21 @@ int SaturationSingleLegCommand::run() {
                       {"singular", !map.singularity.empty()},
                       {"singularity", map.singularity},
                       {"units", "largest_force along the unit direction (f_z N, f_theta N m); null = unbounded"}};
-  if (json_) std::cout << j.dump() << "\n";
+  std::ostringstream text;
+  if (json_) text << j.dump() << "\n";
   else {
-    std::cout << std::setprecision(6) << "Single leg, limp ankle (thesis 3.7, 6.1): knee limit " << tau.knee_n_m
+    text << std::setprecision(6) << "Single leg, limp ankle (thesis 3.7, 6.1): knee limit " << tau.knee_n_m
               << " N m, hip limit " << tau.hip_n_m << " N m\n  joints (a, k, h) = (" << q(0) << ", " << q(1) << ", "
               << q(2) << ") rad\n  largest force along (f_z, f_theta) = (" << direction.normalized()(0) << ", "
               << direction.normalized()(1) << "): " << alpha << "\n";
-    if (!map.singularity.empty()) std::cout << "  SINGULAR: " << map.singularity << "\n";
+    if (!map.singularity.empty()) text << "  SINGULAR: " << map.singularity << "\n";
   }
-  if (!out_dir_.empty()) {
-    OutputDirectory out(out_dir_);
-    std::ofstream(out.file("saturation.json")) << j.dump(2) << "\n";
-    writeKneeSweep(out, g, tau);
-    out.commit();
-    std::cerr << "vmc saturation: wrote results and plots to " << out.target().string() << "\n";
+  writeStdout(text.str());
+  if (out) {
+    out->writeFile("saturation.json", j.dump(2) + "\n");
+    writeKneeSweep(*out, g, tau);
+    out->commit();
+    std::cerr << "vmc saturation: wrote results and plots to " << out->target().string() << "\n";
   }
   return 0;
 }

@@ -3,9 +3,11 @@
 #include <cmath>
 #include <iostream>
 #include <optional>
+#include <sstream>
 
 #include <unistd.h>
 
+#include "io/checked_write.hpp"
 #include "models/parameter_error.hpp"
 #include "reports/progress_bar.hpp"
 #include "reports/simulation_report.hpp"
@@ -79,11 +81,13 @@ SimCommand::SimCommand(CLI::App& parent) {
 
 int SimCommand::run() {
   if (list_) {
+    std::ostringstream text;
     for (const auto& sc : scenarioRegistry()) {
-      std::cout << sc->name() << ": " << sc->summary() << "\n";
+      text << sc->name() << ": " << sc->summary() << "\n";
       for (const auto& [name, p] : sc->parameters())
-        std::cout << "    " << name << " = " << p.value << " " << p.unit << "  (" << p.doc << ")\n";
+        text << "    " << name << " = " << p.value << " " << p.unit << "  (" << p.doc << ")\n";
     }
+    writeStdout(text.str());
     return 0;
   }
   if (scenario_.empty()) throw ParameterError("scenario", "is required (one of the names in vmc sim --list)");
@@ -104,6 +108,7 @@ int SimCommand::run() {
     options.ground = ground;
   }
   withOverrides(scenario.parameters(), options.overrides);  // validate names before any work
+  std::optional<OutputDirectory> out = openOutput(out_dir_);  // refuse a bad --out before simulating
   const bool terminal = isatty(STDERR_FILENO) && !json_;
 
   auto runOn = [&](SimulationEngine engine, const std::string& label) {
@@ -122,17 +127,18 @@ int SimCommand::run() {
     second = runOn(SimulationEngine::kMujoco, "mujoco");
     j["comparison"] = engineComparisonJson(run, *second);
   }
-  if (json_) std::cout << j.dump() << "\n";
+  std::ostringstream text;
+  if (json_) text << j.dump() << "\n";
   else {
-    printSimulationSummary(std::cout, run, context);
-    if (second) printEngineComparison(std::cout, run, *second);
+    printSimulationSummary(text, run, context);
+    if (second) printEngineComparison(text, run, *second);
   }
+  writeStdout(text.str());
   if (!run.sim.complete) std::cerr << "vmc sim: " << run.sim.failure << "\n";
-  if (!out_dir_.empty()) {
-    OutputDirectory out(out_dir_);
-    writeSimulationOutput(out, run, j);
-    out.commit();
-    std::cerr << "vmc sim: wrote " << out.target().string() << (run.sim.complete ? "" : " (INCOMPLETE)") << "\n";
+  if (out) {
+    writeSimulationOutput(*out, run, j);
+    out->commit();
+    std::cerr << "vmc sim: wrote " << out->target().string() << (run.sim.complete ? "" : " (INCOMPLETE)") << "\n";
   }
   if (!run.sim.complete) return 3;
   return run.pass && (!second || second->sim.complete) ? 0 : 1;

@@ -1,11 +1,14 @@
 #include "cli/sweep_command.hpp"
 
+#include <exception>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <thread>
 
 #include <unistd.h>
 
+#include "io/file_lock.hpp"
 #include "models/parameter_error.hpp"
 #include "plots/sweep_maps.hpp"
 #include "sweeps/sweep_runner.hpp"
@@ -21,7 +24,7 @@ SweepCommand::SweepCommand(CLI::App& parent) {
   app_->add_option("spec", spec_path_, "sweep spec (TOML)")->required()->check(CLI::ExistingFile);
   app_->add_option("--out", out_csv_, "result CSV (default: SPEC's name with .csv, in the current folder)");
   app_->add_option("-j,--jobs", threads_, "worker threads per process (default: all cores)");
-  app_->add_flag("--resume", resume_, "finish an interrupted sweep from its journals");
+  app_->add_flag("--resume", resume_, "finish an interrupted sweep from its journals (refused if the spec changed)");
   app_->add_option("--plots", plots_dir_, "write heatmaps of every output over the first two parameters to this folder");
 }
 
@@ -30,22 +33,52 @@ int SweepCommand::run() {
   if (ProcessGroup::launchedWithoutSupport())
     throw ParameterError("mpirun", "this vmc was built without MPI: every rank would compute every point");
   const SweepSpec spec = SweepSpec::load(spec_path_);
-  if (!plots_dir_.empty() && (spec.parameters.size() < 2 || spec.parameters.front().kind == GridKind::LatinHypercube))
+  if (app_->count("--plots") && (spec.parameters.size() < 2 || spec.parameters.front().kind == GridKind::LatinHypercube))
     throw ParameterError("plots", "maps need a grid or list sweep of at least two parameters");
+  const bool out_given = app_->count("--out") > 0;
+  const std::string typed = out_given ? out_csv_ : std::filesystem::path(spec_path_).stem().string() + ".csv";
+  const OutputPath csv = checkSweepOutput(typed, out_given ? "--out" : "--out (default)");
+  // Before any point is computed rank 0 takes the CSV's lock (held to the end) and the maps'
+  // folder; every rank learns whether it could, so none is left waiting for the others.
+  std::optional<FileLock> lock;
+  std::optional<OutputDirectory> maps;
+  std::exception_ptr refused;
+  if (group.rank() == 0) try {
+      createParentFolders(csv);
+      lock.emplace(csv.absolute, csv.shown);
+      if (app_->count("--plots")) maps.emplace(plots_dir_, "--plots");
+    } catch (...) {
+      refused = std::current_exception();
+    }
+  if (!group.allAgree(!refused)) {
+    if (refused) std::rethrow_exception(refused);
+    return 2;  // rank 0 says why
+  }
   SweepOptions options;
-  options.out_csv = out_csv_.empty() ? std::filesystem::path(spec_path_).stem().string() + ".csv" : out_csv_;
+  options.out_csv = csv.absolute;
+  options.shown = csv.shown;
   options.threads = threads_ > 0 ? threads_ : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   options.resume = resume_;
   options.progress = isatty(STDERR_FILENO);
-  const SweepSummary s = runSweep(spec, options, group);
+  SweepSummary s;
+  try {
+    s = runSweep(spec, options, group);
+  } catch (const ParameterError&) {
+    throw;  // every rank finds the same fault in the same files, before any barrier it would leave
+  } catch (const std::exception& e) {
+    if (group.size() > 1) {  // one rank's failure (a full disk): the others must not wait for it
+      std::cerr << "vmc sweep (rank " << group.rank() << "): error: " << e.what() << "\n";
+      group.abort(1);
+    }
+    throw;
+  }
   if (group.rank() == 0) {
     std::cerr << "vmc sweep: " << s.points << " points (" << s.computed << " computed by rank 0, " << s.reused
-              << " from journals, " << s.failed << " failed) -> " << options.out_csv << "\n";
-    if (!plots_dir_.empty()) {
-      OutputDirectory out(plots_dir_);
-      writeSweepMaps(out, spec, options.out_csv);
-      out.commit();
-      std::cerr << "vmc sweep: maps in " << out.target().string() << "\n";
+              << " from journals, " << s.failed << " failed) -> " << typed << "\n";
+    if (maps) {
+      for (const std::string& note : writeSweepMaps(*maps, spec, csv.absolute.string())) std::cerr << "vmc sweep: " << note << "\n";
+      maps->commit();
+      std::cerr << "vmc sweep: maps in " << maps->target().string() << "\n";
     }
   }
   return 0;

@@ -1,12 +1,13 @@
 #include "cli/tune_command.hpp"
 
-#include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <sstream>
 #include <thread>
 
 #include <nlohmann/json.hpp>
 
+#include "io/checked_write.hpp"
 #include "plots/plot_writer.hpp"
 #include "reports/json_numbers.hpp"
 #include "sweeps/tuning.hpp"
@@ -37,6 +38,7 @@ nlohmann::json pointJson(const TuneSpec& spec, const TunePoint& p) {
 int TuneCommand::run() {
   const TuneSpec spec = TuneSpec::load(spec_path_);
   const int threads = threads_ > 0 ? threads_ : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::optional<OutputDirectory> out = openOutput(out_dir_);
   const TuneResult r = tune(spec, threads);
   nlohmann::json history = nlohmann::json::array();
   for (const auto& [k, f] : r.history) history.push_back({k, jsonNumber(f)});
@@ -49,28 +51,29 @@ int TuneCommand::run() {
                             {"best", pointJson(spec, r.best)},
                             {"start", pointJson(spec, r.start)},
                             {"history", history}};
-  if (json_) std::cout << j.dump() << "\n";
+  std::ostringstream text;
+  if (json_) text << j.dump() << "\n";
   else {
-    std::cout << std::setprecision(10) << "vmc tune (" << spec.algorithm << ", " << spec.starts << " start(s), "
+    text << std::setprecision(10) << "vmc tune (" << spec.algorithm << ", " << spec.starts << " start(s), "
               << r.evaluations << " evaluations): " << j["objective"].get<std::string>() << "\n";
     for (size_t i = 0; i < spec.variables.size(); ++i)
-      std::cout << "  " << spec.variables[i].name << ": start " << r.start.params[i] << " -> best " << r.best.params[i] << "\n";
+      text << "  " << spec.variables[i].name << ": start " << r.start.params[i] << " -> best " << r.best.params[i] << "\n";
     for (size_t i = 0; i < spec.constraints.size(); ++i)
-      std::cout << "  " << spec.constraints[i].output << (spec.constraints[i].is_minimum ? " >= " : " <= ")
+      text << "  " << spec.constraints[i].output << (spec.constraints[i].is_minimum ? " >= " : " <= ")
                 << spec.constraints[i].bound << ": start " << r.start.constraint_values[i] << ", best "
                 << r.best.constraint_values[i] << "\n";
   }
-  if (!out_dir_.empty()) {
-    OutputDirectory out(out_dir_);
-    std::ofstream(out.file("tune.json")) << j.dump(2) << "\n";
+  writeStdout(text.str());
+  if (out) {
+    out->writeFile("tune.json", j.dump(2) + "\n");
     std::vector<Row> rows;
     for (const auto& [k, f] : r.history) rows.push_back({static_cast<double>(k), f});
-    writeCsv(out, "history.csv", {"evaluation", "best_feasible_objective"}, rows);
-    renderFigures(out, {{"convergence",
+    writeCsv(*out, "history.csv", {"evaluation", "best_feasible_objective"}, rows);
+    renderFigures(*out, {{"convergence",
                          {{"Convergence: best feasible objective (" + j["objective"].get<std::string>() + ")", "evaluation",
                            "objective", false, false, {{"history.csv", 1, 2, "best so far", "lines lw 2", "", 0}}, ""}}}});
-    out.commit();
-    std::cerr << "vmc tune: wrote " << out.target().string() << "\n";
+    out->commit();
+    std::cerr << "vmc tune: wrote " << out->target().string() << "\n";
   }
   return 0;
 }

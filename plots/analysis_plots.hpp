@@ -6,7 +6,7 @@
 
 #include "analysis/loci/parameter_locus.hpp"
 #include "analysis/realisability/realisability_report.hpp"
-#include "reports/output_directory.hpp"
+#include "io/output_directory.hpp"
 
 namespace vmc {
 

@@ -1,31 +1,25 @@
 #include "plots/plot_writer.hpp"
 
+#include <cctype>
+#include <cerrno>
 #include <cmath>
+#include <csignal>
+#include <cstdlib>
 #include <fstream>
-#include <iomanip>
+#include <limits>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
+#include <unistd.h>
+
 #include <gnuplot-iostream.h>
+
+#include "io/checked_write.hpp"
 
 namespace vmc {
 
 namespace fs = std::filesystem;
-
-void writeCsv(const OutputDirectory& out, const std::string& name, const std::vector<std::string>& header,
-              const std::vector<Row>& rows) {
-  std::ofstream f(out.file(name));
-  for (size_t i = 0; i < header.size(); ++i) f << (i ? "," : "") << header[i];
-  f << "\n" << std::setprecision(12);
-  for (const Row& row : rows) {
-    for (size_t i = 0; i < row.size(); ++i) {
-      if (i) f << ",";
-      if (std::isfinite(row[i])) f << row[i];
-    }
-    f << "\n";
-  }
-  if (!f) throw std::runtime_error("cannot write " + out.file(name).string());
-}
 
 namespace {
 
@@ -35,7 +29,56 @@ std::string quoted(const std::string& s) {
   return q + "\"";
 }
 
+/// Reads the CSVs a figure plots (once each) and says whether a series has a point to draw.
+class DrawableData {
+ public:
+  explicit DrawableData(const OutputDirectory& out) : out_(out) {}
+
+  /// At least one row with a finite x and y, positive on a log axis; gnuplot draws nothing else.
+  /// "Positive" means at least the smallest normal double: gnuplot's log-range arithmetic
+  /// underflows on subnormals (analyze --wv=4.9e-324 gives |T| ~ 1e-324) and then fails.
+  bool drawable(const Series& s, bool log_x, bool log_y) {
+    const auto on_axis = [](double v, bool log) { return std::isfinite(v) && (!log || v >= std::numeric_limits<double>::min()); };
+    for (const std::vector<double>& row : table(s.csv)) {
+      if (static_cast<int>(row.size()) < std::max(s.x_column, s.y_column)) continue;
+      if (on_axis(row[s.x_column - 1], log_x) && on_axis(row[s.y_column - 1], log_y)) return true;
+    }
+    return false;
+  }
+
+ private:
+  const std::vector<std::vector<double>>& table(const std::string& csv) {
+    auto [it, inserted] = tables_.try_emplace(csv);
+    if (!inserted) return it->second;
+    std::ifstream in(out_.file(csv));
+    std::string line;
+    std::getline(in, line);  // header
+    while (std::getline(in, line)) {
+      std::vector<double> row;
+      for (const std::string& field : splitCsvLine(line)) {
+        char* end = nullptr;
+        const double v = std::strtod(field.c_str(), &end);
+        row.push_back(field.empty() || *end != '\0' ? std::nan("") : v);
+      }
+      it->second.push_back(std::move(row));
+    }
+    return it->second;
+  }
+
+  const OutputDirectory& out_;
+  std::map<std::string, std::vector<std::vector<double>>> tables_;
+};
+
+std::string emptyPanelCommands(const Panel& p) {
+  // A constant outside the fixed range draws nothing; the label says why the panel is blank.
+  return "set title " + quoted(p.title) + "\nset xlabel " + quoted(p.xlabel) + "\nset ylabel " + quoted(p.ylabel) +
+         "\nunset logscale\nset termoption noenhanced\nset xrange [0:1]\nset yrange [0:1]\nset format x ''\nset format y ''\n"
+         "set label 1 \"nothing to draw: no finite value here (none above 0 where the axis is logarithmic)\" at graph 0.5, graph 0.5 center\n"
+         "set key off\nplot 2 notitle\nunset label 1\n";
+}
+
 std::string panelCommands(const Panel& p) {
+  if (p.series.empty()) return emptyPanelCommands(p);
   std::ostringstream g;
   g << "set title " << quoted(p.title) << "\nset xlabel " << quoted(p.xlabel) << "\nset ylabel " << quoted(p.ylabel)
     << "\n";
@@ -69,33 +112,98 @@ std::string figureScript(const Figure& f) {
   return g.str();
 }
 
+/// The figure with every series that has nothing to draw left out (panels of scripted figures
+/// are the script's business).
+Figure withDrawableSeries(const Figure& f, DrawableData& data) {
+  Figure kept = f;
+  for (Panel& p : kept.panels) {
+    std::vector<Series> drawable;
+    for (const Series& s : p.series)
+      if (data.drawable(s, p.log_x, p.log_y)) drawable.push_back(s);
+    p.series = drawable;
+  }
+  return kept;
+}
+
+bool onPath(const std::string& program) {
+  const char* path = std::getenv("PATH");
+  std::istringstream dirs(path ? path : "/usr/bin:/bin");
+  for (std::string dir; std::getline(dirs, dir, ':');)
+    if (!dir.empty() && ::access((fs::path(dir) / program).c_str(), X_OK) == 0) return true;
+  return false;
+}
+
+/// A whole image: a PNG ends with its IEND chunk, an SVG with its closing tag.
+bool imageComplete(const fs::path& image) {
+  std::ifstream in(image, std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (text.empty()) return false;
+  if (image.extension() == ".png") return text.size() >= 8 && text.compare(text.size() - 8, 8, "IEND\xAE\x42\x60\x82") == 0;
+  return text.find("</svg>", text.size() > 200 ? text.size() - 200 : 0) != std::string::npos;
+}
+
+/// gnuplot's first error as one line ("line 3: undefined variable: x"), and how many more it
+/// reported; warnings (its "warning:" lines) do not count, a data file it cannot open does.
+std::string firstGnuplotError(const std::string& log) {
+  std::istringstream lines(log);
+  std::string first;
+  int errors = 0;
+  for (std::string line; std::getline(lines, line);) {
+    std::string lower = line;
+    for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    const size_t at = lower.find("line ");
+    if (at == std::string::npos) continue;
+    const bool warning = lower.find("warning:") != std::string::npos;
+    if (warning && lower.find("cannot find or open file") == std::string::npos) continue;
+    if (errors++ == 0) first = line.substr(at);
+  }
+  if (errors > 1) first += " (and " + std::to_string(errors - 1) + " more)";
+  return first;
+}
+
+/// gnuplot's stderr goes to a temporary file outside the output folder, which may be full.
+std::string runGnuplot(const fs::path& folder, const std::string& script) {
+  std::string log_path = (fs::temp_directory_path() / "vmc-gnuplot-XXXXXX").string();
+  const int log_fd = ::mkstemp(log_path.data());
+  if (log_fd >= 0) ::close(log_fd);
+  const std::string err = log_fd >= 0 ? "'" + log_path + "'" : "/dev/null";
+  // `|| true`: gnuplot's own exit status is judged below, from its messages and the images; a
+  // non-zero one would make gnuplot-iostream print "pclose returned error" on stderr.
+  void (*previous)(int) = std::signal(SIGPIPE, SIG_IGN);  // a gnuplot that died must not kill vmc
+  {
+    Gnuplot gp("cd '" + folder.string() + "' && gnuplot >/dev/null 2>" + err + " || true");
+    gp << script << "exit\n";
+    gp.flush();
+  }  // the destructor waits for gnuplot to finish
+  std::signal(SIGPIPE, previous);
+  std::ifstream in(log_path);
+  std::string log((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (log_fd >= 0) ::unlink(log_path.c_str());
+  return log;
+}
+
 }  // namespace
 
 void renderFigures(const OutputDirectory& out, const std::vector<Figure>& figures) {
-  const fs::path folder = out.file("");
-  const fs::path log = out.file(".gnuplot-errors.log");
-  {
-    Gnuplot gp("cd '" + folder.string() + "' && gnuplot 2> '" + log.string() + "'");
-    for (const Figure& f : figures) {
-      const std::string script = figureScript(f);
-      std::ofstream(out.file(f.name + ".gp")) << script;
-      gp << script;
-    }
-    gp << "exit\n";
-  }  // the destructor waits for gnuplot to finish
-  std::ifstream errors(log);
-  std::stringstream text;
-  text << errors.rdbuf();
-  fs::remove(log);
-  std::string message = text.str();
+  if (figures.empty()) return;
+  if (!onPath("gnuplot")) throw std::runtime_error("gnuplot is not installed (Debian: apt-get install gnuplot-nox); --out needs it for the plots");
+  DrawableData data(out);
+  std::string all;
+  for (const Figure& f : figures) {
+    const std::string script = figureScript(withDrawableSeries(f, data));
+    out.writeFile(f.name + ".gp", script);
+    all += script;
+  }
+  const std::string log = runGnuplot(out.file(""), all);
+  const std::string error = firstGnuplotError(log);
   for (const Figure& f : figures)
-    for (const char* ext : {".png", ".svg"})
-      if (!fs::exists(out.file(f.name + ext)) || fs::file_size(out.file(f.name + ext)) == 0)
-        throw std::runtime_error("gnuplot did not write " + f.name + ext +
-                                 (message.empty() ? std::string(" (is gnuplot installed?)") : ": " + message));
-  // gnuplot reports bad commands on stderr but carries on; treat any such report as a failure.
-  if (message.find("line ") != std::string::npos || message.find("rror") != std::string::npos)
-    throw std::runtime_error("gnuplot reported: " + message.substr(0, message.find('\n')));
+    for (const char* ext : {".png", ".svg"}) {
+      if (imageComplete(out.file(f.name + ext))) continue;
+      const std::string cause = writeFailureCause(out.file(""));
+      if (!cause.empty()) throw IoError(out.shown(f.name + ext), cause);
+      throw std::runtime_error("gnuplot did not write " + f.name + ext + (error.empty() ? std::string() : ": " + error));
+    }
+  if (!error.empty()) throw std::runtime_error("gnuplot reported: " + error);
 }
 
 }  // namespace vmc

@@ -1,22 +1,21 @@
 #pragma once
-// CSV tables and gnuplot figures (PNG and SVG) written into an OutputDirectory.
+// gnuplot figures (PNG and SVG) drawn from CSV tables (io/csv.hpp) in an OutputDirectory.
 //
 // Each figure is saved as NAME.gp next to its CSV data, so a user can restyle it for a paper and
 // re-run `gnuplot NAME.gp` in the folder; vmc pipes the same script to gnuplot through
 // gnuplot-iostream, which renders NAME.png and NAME.svg.
+//
+// A series whose data has nothing gnuplot can draw (no finite value; none > 0 on a log axis,
+// e.g. |Z| of an ideal actuator) is left out of its panel, and a panel left with no series is
+// drawn empty with a note saying so: valid input never fails for want of data to draw.
 
 #include <string>
 #include <vector>
 
-#include "reports/output_directory.hpp"
+#include "io/csv.hpp"
+#include "io/output_directory.hpp"
 
 namespace vmc {
-
-using Row = std::vector<double>;
-
-/// Writes a CSV with a header line; non-finite values are written as empty fields.
-void writeCsv(const OutputDirectory& out, const std::string& name, const std::vector<std::string>& header,
-              const std::vector<Row>& rows);
 
 struct Series {
   std::string csv;     ///< file name in the output folder
@@ -42,8 +41,9 @@ struct Figure {
   int width_px = 0, height_px = 0;  ///< image size; 0: 1000 wide, as tall as the panels need (700 for a script)
 };
 
-/// Renders every figure with one gnuplot process; throws std::runtime_error naming the figure
-/// when gnuplot reports an error or an image is missing.
+/// Renders every figure with one gnuplot process. Throws, with one line naming the image and the
+/// real cause: IoError when an image could not be written (a full disk: "No space left on
+/// device"), std::runtime_error when gnuplot is missing or reports an error (its first message).
 void renderFigures(const OutputDirectory& out, const std::vector<Figure>& figures);
 
 }  // namespace vmc

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -95,7 +94,7 @@ void checkStick(const TraceTable& trace, const StickFigureSpec& spec) {
 /// One data block per series (gnuplot `index k`), each decimated on its own values.
 void writeSeriesBlocks(const OutputDirectory& out, const std::string& file, const TraceTable& trace,
                        const TraceFigureSpec& spec) {
-  std::ofstream f(out.file(file));
+  std::ostringstream f;
   const std::vector<double> t = trace.values(kTime);
   for (const TracePanel& p : spec.panels)
     for (const TraceSeries& s : p.series) {
@@ -104,7 +103,7 @@ void writeSeriesBlocks(const OutputDirectory& out, const std::string& file, cons
       for (size_t i : plotRowIndices(y)) f << number(t[i]) << "," << number(y[i]) << "\n";
       f << "\n\n";
     }
-  if (!f) throw std::runtime_error("cannot write " + out.file(file).string());
+  out.writeFile(file, f.str());
 }
 
 /// Only the lowest panel of each grid column carries the time label, as in the thesis figures.
@@ -207,7 +206,7 @@ std::string chainLabel(const StickChain& c) {
 /// One block per chain (gnuplot `index k`), one blank-line separated polyline per snapshot in it.
 void writeSnapshots(const OutputDirectory& out, const std::string& file, const TraceTable& trace,
                     const StickFigureSpec& spec, Extent& extent) {
-  std::ofstream f(out.file(file));
+  std::ostringstream f;
   const std::vector<double> t = trace.values(kTime);
   const std::vector<size_t> rows = snapshotRows(t, spec.snapshot_period_s);
   for (const StickChain& c : spec.chains) {
@@ -223,7 +222,7 @@ void writeSnapshots(const OutputDirectory& out, const std::string& file, const T
     }
     f << "\n";
   }
-  if (!f) throw std::runtime_error("cannot write " + out.file(file).string());
+  out.writeFile(file, f.str());
 }
 
 /// Rows keeping the shape of a path in both coordinates: the union of what each one keeps.
@@ -236,7 +235,7 @@ std::vector<size_t> pathRows(const std::vector<double>& x, const std::vector<dou
 /// One block per traced point, then (when given) a last block with the ground under the first one.
 void writePaths(const OutputDirectory& out, const std::string& file, const TraceTable& trace,
                 const StickFigureSpec& spec, Extent& extent) {
-  std::ofstream f(out.file(file));
+  std::ostringstream f;
   for (const std::string& p : spec.traced_paths) {
     const std::vector<double> x = trace.values(p + "_x_m"), z = trace.values(p + "_z_m");
     f << "# path of " << p << ": x_m,z_m\n";
@@ -250,7 +249,7 @@ void writePaths(const OutputDirectory& out, const std::string& file, const Trace
     for (size_t i : pathRows(x, g)) extent.add(x[i], g[i]), f << number(x[i]) << "," << number(g[i]) << "\n";
     f << "\n\n";
   }
-  if (!f) throw std::runtime_error("cannot write " + out.file(file).string());
+  out.writeFile(file, f.str());
 }
 
 std::string stickPlotCommand(const StickFigureSpec& spec, const std::string& snapshots, const std::string& paths) {

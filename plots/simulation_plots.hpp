@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "reports/output_directory.hpp"
+#include "io/output_directory.hpp"
 #include "simulation/trace.hpp"
 
 namespace vmc {

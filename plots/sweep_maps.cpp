@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "io/csv.hpp"
 #include "models/parameter_error.hpp"
 #include "plots/plot_writer.hpp"
 
@@ -19,20 +20,9 @@ double boundaryLevel(const std::string& output) {
   return 0.5;  // 0/1 flags
 }
 
-std::vector<std::string> splitCsv(const std::string& line) {
-  std::vector<std::string> fields(1);
-  bool quoted = false;
-  for (char c : line) {
-    if (c == '"') quoted = !quoted;
-    else if (c == ',' && !quoted) fields.emplace_back();
-    else fields.back() += c;
-  }
-  return fields;
-}
-
 }  // namespace
 
-void writeSweepMaps(const OutputDirectory& out, const SweepSpec& spec, const std::string& csv_path) {
+std::vector<std::string> writeSweepMaps(const OutputDirectory& out, const SweepSpec& spec, const std::string& csv_path) {
   if (spec.parameters.size() < 2 || spec.parameters.front().kind == GridKind::LatinHypercube)
     throw ParameterError("plots", "maps need a grid or list sweep of at least two parameters");
   std::ifstream csv(csv_path);
@@ -40,12 +30,14 @@ void writeSweepMaps(const OutputDirectory& out, const SweepSpec& spec, const std
   std::getline(csv, line);  // header
   const size_t np = spec.parameters.size();
   std::vector<std::vector<std::string>> rows;
-  while (std::getline(csv, line)) rows.push_back(splitCsv(line));
+  while (std::getline(csv, line)) rows.push_back(splitCsvLine(line));
   std::vector<Figure> figures;
+  std::vector<std::string> notes;
   for (size_t k = 0; k < spec.outputs.size(); ++k) {
     const std::string& name = spec.outputs[k];
     std::ostringstream data;
     std::string previous_x;
+    bool any_value = false;
     for (const auto& r : rows) {
       if (np > 2 && r.size() > 3) {  // a map shows the first slice of any further parameters
         bool first_slice = true;
@@ -55,11 +47,16 @@ void writeSweepMaps(const OutputDirectory& out, const SweepSpec& spec, const std
       if (!previous_x.empty() && r[1] != previous_x) data << "\n";  // pm3d needs a blank line per scan
       previous_x = r[1];
       const std::string& z = r[1 + np + k];
-      data << r[1] << "," << r[2] << "," << (z.empty() || z == "inf" ? "NaN" : z) << "\n";
+      const bool finite = !(z.empty() || z == "inf" || z == "-inf");
+      any_value = any_value || finite;
+      data << r[1] << "," << r[2] << "," << (finite ? z : "NaN") << "\n";
+    }
+    if (!any_value) {
+      notes.push_back("map of " + name + " skipped: no point has a finite value to draw");
+      continue;
     }
     const std::string file = "map_" + name + ".csv";
-    std::ofstream(out.file(file)) << "# " << spec.parameters[0].name << "," << spec.parameters[1].name << "," << name
-                                  << "\n" << data.str();
+    out.writeFile(file, "# " + spec.parameters[0].name + "," + spec.parameters[1].name + "," + name + "\n" + data.str());
     std::ostringstream g;
     const bool log_x = spec.parameters[0].kind == GridKind::Log, log_y = spec.parameters[1].kind == GridKind::Log;
     g << "set title '" << name << " over " << spec.parameters[0].name << " and " << spec.parameters[1].name
@@ -73,6 +70,7 @@ void writeSweepMaps(const OutputDirectory& out, const SweepSpec& spec, const std
     figures.push_back({"map_" + name, {}, g.str()});
   }
   renderFigures(out, figures);
+  return notes;
 }
 
 }  // namespace vmc

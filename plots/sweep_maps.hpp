@@ -4,13 +4,16 @@
 // min eigenvalue 0, max real pole 0, pass flags 0.5).
 
 #include <string>
+#include <vector>
 
-#include "reports/output_directory.hpp"
+#include "io/output_directory.hpp"
 #include "sweeps/sweep_spec.hpp"
 
 namespace vmc {
 
-/// Needs a Cartesian (grid or list) sweep of at least two parameters; reads the sweep's CSV.
-void writeSweepMaps(const OutputDirectory& out, const SweepSpec& spec, const std::string& csv_path);
+/// Needs a Cartesian (grid or list) sweep of at least two parameters; reads the sweep's CSV. An
+/// output with no finite value over the map (passivity_fail_lo where every point is passive) has
+/// nothing to draw: it is skipped, and the returned notes say so, one line each.
+std::vector<std::string> writeSweepMaps(const OutputDirectory& out, const SweepSpec& spec, const std::string& csv_path);
 
 }  // namespace vmc

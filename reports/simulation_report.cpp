@@ -1,7 +1,7 @@
 #include "reports/simulation_report.hpp"
 
-#include <fstream>
 #include <iomanip>
+#include <sstream>
 
 #include "plots/plot_writer.hpp"
 #include "plots/simulation_plots.hpp"
@@ -106,10 +106,13 @@ void writeSimulationOutput(const OutputDirectory& out, const ScenarioRun& run, c
   } else {
     writeCsv(out, "trace.csv", trace.columns, trace.rows);  // too short to plot, still the evidence
   }
-  std::ofstream(out.file("summary.json")) << summary.dump(2) << "\n";
-  if (!run.sim.complete)
-    std::ofstream(out.file("INCOMPLETE")) << "the run ended early: " << run.sim.failure << "\ntrace.csv holds the samples up to t = "
-                                          << run.sim.t_reached_s << " s (" << trace.rows.size() << " rows)\n";
+  out.writeFile("summary.json", summary.dump(2) + "\n");
+  if (!run.sim.complete) {
+    std::ostringstream note;
+    note << "the run ended early: " << run.sim.failure << "\ntrace.csv holds the samples up to t = " << run.sim.t_reached_s
+         << " s (" << trace.rows.size() << " rows)\n";
+    out.writeFile("INCOMPLETE", note.str());
+  }
 }
 
 }  // namespace vmc

@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "reports/output_directory.hpp"
+#include "io/output_directory.hpp"
 #include "simulation/scenarios/scenario_runner.hpp"
 
 namespace vmc {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <sstream>
 
@@ -22,10 +23,36 @@ bool isEvaluationJobKey(const std::string& key) { return key == "job" || key == 
 
 namespace {
 
+std::string exact(double x) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", x);
+  return buf;
+}
+
+std::string exact(const Eigen::MatrixXd& m) {
+  std::string s = "[";
+  for (Eigen::Index r = 0; r < m.rows(); ++r) {
+    s += r ? "; " : "";
+    for (Eigen::Index c = 0; c < m.cols(); ++c) s += (c ? " " : "") + exact(m(r, c));
+  }
+  return s + "]";
+}
+
 class AnalyzeJob : public EvaluationJob {
  public:
   explicit AnalyzeJob(ProblemConfig base) : base_(std::move(base)) {}
   std::string description() const override { return "vmc analyze"; }
+  std::vector<std::pair<std::string, std::string>> record() const override {
+    std::vector<std::pair<std::string, std::string>> r = {{"job", description()}, {"base.actuator", base_.actuator}};
+    for (const auto& [key, value] : base_.values) r.emplace_back("base." + key, exact(value));
+    if (base_.mimo) {
+      const MimoMatrices& m = *base_.mimo;
+      r.insert(r.end(), {{"base.mimo.robot_mass", exact(m.robot_mass)}, {"base.mimo.robot_damping", exact(m.robot_damping)},
+                         {"base.mimo.robot_stiffness", exact(m.robot_stiffness)}, {"base.mimo.vm_stiffness", exact(m.vm_stiffness)},
+                         {"base.mimo.vm_damping", exact(m.vm_damping)}});
+    }
+    return r;
+  }
   bool hasParameter(const std::string& name) const override { return base_.values.count(name) > 0; }
   std::vector<std::string> outputNames() const override { return analyzeOutputNames(); }
   std::vector<double> evaluate(const std::vector<std::string>& names, const std::vector<double>& values,
@@ -49,6 +76,19 @@ class SimulationJob : public EvaluationJob {
     for (const auto& [name, _] : runScenario(scenario_, probe).evaluation.metrics) metrics_.push_back(name);
   }
   std::string description() const override { return "vmc sim " + scenario_.name(); }
+  std::vector<std::pair<std::string, std::string>> record() const override {
+    const auto control = options_.control ? (*options_.control == ControlMode::kContinuous ? "continuous" : "sampled") : "";
+    std::vector<std::pair<std::string, std::string>> r = {
+        {"job", description()},
+        {"sim.engine", options_.engine == SimulationEngine::kMujoco ? "mujoco" : "cvode"},
+        {"sim.actuator", options_.actuator},
+        {"sim.control", control},
+        {"sim.t_end", exact(options_.t_end_s)},
+        {"sim.rtol", exact(options_.relative_tolerance)},
+        {"sim.max_steps", std::to_string(options_.max_steps)}};
+    for (const auto& [key, value] : options_.overrides) r.emplace_back("base." + key, exact(value));
+    return r;
+  }
   bool hasParameter(const std::string& name) const override { return scenario_.parameters().count(name) > 0; }
   std::vector<std::string> outputNames() const override {
     std::vector<std::string> names = metrics_;

@@ -18,6 +18,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <toml++/toml.h>
@@ -31,6 +32,10 @@ class EvaluationJob {
   virtual bool hasParameter(const std::string& name) const = 0;
   virtual std::vector<std::string> outputNames() const = 0;     ///< every output it can give
   bool hasOutput(const std::string& name) const;
+  /// What the job computes from, as (key, value) pairs in a fixed order: the base problem or the
+  /// scenario and its options, every number exact (%.17g). A sweep journal records it so that
+  /// --resume can refuse, naming the key, rows computed by another job.
+  virtual std::vector<std::pair<std::string, std::string>> record() const = 0;
   /// The outputs at the point names[i] = values[i]; throws for an invalid point or a failed run.
   virtual std::vector<double> evaluate(const std::vector<std::string>& names, const std::vector<double>& values,
                                        const std::vector<std::string>& outputs) const = 0;

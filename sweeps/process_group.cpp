@@ -35,6 +35,24 @@ void ProcessGroup::barrier() const {
 #endif
 }
 
+bool ProcessGroup::allAgree(bool mine) const {
+#ifdef VMC_WITH_MPI
+  if (initialised_) {
+    int in = mine ? 1 : 0, all = 0;
+    MPI_Allreduce(&in, &all, 1, MPI_INT, MPI_LAND, MPI_COMM_WORLD);
+    return all != 0;
+  }
+#endif
+  return mine;
+}
+
+void ProcessGroup::abort(int code) const {
+#ifdef VMC_WITH_MPI
+  if (initialised_) MPI_Abort(MPI_COMM_WORLD, code);
+#endif
+  std::exit(code);
+}
+
 bool ProcessGroup::launchedWithoutSupport() {
 #ifdef VMC_WITH_MPI
   return false;

@@ -15,6 +15,10 @@ class ProcessGroup {
   int rank() const { return rank_; }
   int size() const { return size_; }
   void barrier() const;
+  /// True on every rank when `mine` is true on every rank (a collective: all ranks must call it).
+  bool allAgree(bool mine) const;
+  /// Ends every rank at once with `code` (MPI_Abort); a plain exit with one process.
+  [[noreturn]] void abort(int code) const;
   /// True when launched by mpirun but built without MPI: every rank would redo every point.
   static bool launchedWithoutSupport();
 

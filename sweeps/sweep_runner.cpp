@@ -2,21 +2,17 @@
 
 #include <atomic>
 #include <chrono>
-#include <cmath>
-#include <cstdio>
-#include <filesystem>
 #include <fstream>
-#include <iostream>
 #include <map>
 #include <mutex>
-#include <sstream>
 #include <stdexcept>
-#include <thread>
 
+#include "io/checked_write.hpp"
+#include "io/csv.hpp"
 #include "models/parameter_error.hpp"
 #include "reports/progress_bar.hpp"
-#include "sweeps/analyze_job.hpp"
 #include "sweeps/parallel_executor.hpp"
+#include "sweeps/sweep_record.hpp"
 
 namespace vmc {
 
@@ -24,31 +20,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string formatNumber(double x) {
-  if (std::isnan(x)) return "";
-  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", x);
-  return buf;
-}
-
-std::string csvQuoted(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += (c == '"') ? std::string("\"\"") : std::string(1, c == '\n' ? ' ' : c);
-  return q + "\"";
-}
-
-/// Number of CSV fields in a line (quotes respected).
-size_t fieldCount(const std::string& line) {
-  size_t fields = 1;
-  bool quoted = false;
-  for (char c : line) {
-    if (c == '"') quoted = !quoted;
-    else if (c == ',' && !quoted) ++fields;
-  }
-  return fields;
-}
+constexpr const char* kJournalHeader = "# vmc sweep journal, record ";
 
 std::string header(const SweepSpec& spec) {
   std::string h = "index";
@@ -57,9 +29,13 @@ std::string header(const SweepSpec& spec) {
   return h + ",error";
 }
 
+bool isSweepHeader(const std::string& line) {
+  return line.rfind("index,", 0) == 0 && line.size() >= 12 && line.compare(line.size() - 6, 6, ",error") == 0;
+}
+
 std::string row(const SweepSpec& spec, long index, const std::vector<double>& point) {
   std::string r = std::to_string(index);
-  for (double v : point) r += "," + formatNumber(v);
+  for (double v : point) r += "," + exactNumber(v);
   std::string error;
   std::vector<double> outputs;
   try {
@@ -67,53 +43,132 @@ std::string row(const SweepSpec& spec, long index, const std::vector<double>& po
   } catch (const std::exception& e) {
     error = e.what();
   }
-  for (size_t k = 0; k < spec.outputs.size(); ++k) r += "," + (error.empty() ? formatNumber(outputs[k]) : "");
+  for (size_t k = 0; k < spec.outputs.size(); ++k) r += "," + (error.empty() ? exactNumber(outputs[k]) : "");
   return r + "," + csvQuoted(error);
 }
 
-std::string journalPrefix(const std::string& out_csv) { return fs::path(out_csv).filename().string() + ".journal."; }
+std::string readText(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
 
-std::vector<fs::path> journals(const std::string& out_csv) {
+std::string journalPrefix(const fs::path& csv) { return csv.filename().string() + ".journal."; }
+fs::path recordPath(const fs::path& csv) { return csv.parent_path() / (journalPrefix(csv) + "record"); }
+
+std::vector<fs::path> journals(const fs::path& csv) {
   std::vector<fs::path> found;
-  const fs::path dir = fs::absolute(out_csv).parent_path();
-  if (!fs::exists(dir)) return found;
-  for (const auto& entry : fs::directory_iterator(dir))
-    if (entry.path().filename().string().rfind(journalPrefix(out_csv), 0) == 0) found.push_back(entry.path());
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(csv.parent_path(), ec))
+    if (entry.path().filename().string().rfind(journalPrefix(csv), 0) == 0 && entry.path() != recordPath(csv))
+      found.push_back(entry.path());
   return found;
 }
 
-/// Every complete journal line, by point index (a line cut by a kill has no newline or too few fields).
-std::map<long, std::string> readJournals(const std::string& out_csv, size_t fields) {
+/// Every complete journal line, by point index (a line cut by a kill has no newline or too few
+/// fields). Refuses (ParameterError) a journal of another record and a row that is not the
+/// spec's point of its index: stale rows are never mixed in.
+std::map<long, std::string> readJournals(const fs::path& csv, size_t fields, const std::string& hash,
+                                         const std::vector<std::vector<double>>& points) {
   std::map<long, std::string> rows;
-  for (const fs::path& path : journals(out_csv)) {
-    std::ifstream in(path, std::ios::binary);
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    size_t start = 0;
+  for (const fs::path& path : journals(csv)) {
+    const std::string text = readText(path);
+    const size_t first_end = text.find('\n');
+    if (first_end == std::string::npos) continue;  // killed before its header was out: nothing in it
+    const std::string first = text.substr(0, first_end);
+    if (first != kJournalHeader + hash)
+      throw ParameterError("--resume", "journal " + path.filename().string() + " was written for another spec or vmc version (" +
+                                           first + "; this sweep's record is " + hash + "): delete it");
+    size_t start = first_end + 1;
     for (size_t end; (end = text.find('\n', start)) != std::string::npos; start = end + 1) {
-      const std::string line = text.substr(start, end - start);
-      if (line.empty() || fieldCount(line) != fields) continue;
-      try {
-        rows.emplace(std::stol(line.substr(0, line.find(','))), line);
-      } catch (const std::exception&) {
-      }
+      const std::vector<std::string> f = splitCsvLine(text.substr(start, end - start));
+      if (f.size() != fields) continue;
+      char* stop = nullptr;
+      const long index = std::strtol(f[0].c_str(), &stop, 10);
+      if (f[0].empty() || *stop != '\0' || index < 0 || index >= static_cast<long>(points.size()))
+        throw ParameterError("--resume", "journal " + path.filename().string() + " has a row for point '" + f[0] +
+                                             "', which this sweep of " + std::to_string(points.size()) + " points does not have");
+      for (size_t k = 0; k < points[index].size(); ++k)
+        if (f[1 + k] != exactNumber(points[index][k]))
+          throw ParameterError("--resume", "journal " + path.filename().string() + " has point " + f[0] + " at " + f[1 + k] +
+                                               " where the spec's point is at " + exactNumber(points[index][k]) + ": delete the journals");
+      rows.emplace(index, text.substr(start, end - start));
     }
   }
   return rows;
 }
 
+/// Refuses to resume from journals that were not computed from this very spec.
+void checkResumable(const fs::path& csv, const SweepRecord& record, bool have_journals) {
+  if (!fs::exists(recordPath(csv))) {
+    if (have_journals)
+      throw ParameterError("--resume", "the journals beside " + csv.filename().string() +
+                                           " carry no record of their spec (an older vmc wrote them): delete them and start again");
+    return;
+  }
+  const std::string changes = recordChanges(parseRecord(readText(recordPath(csv))), record);
+  if (!changes.empty())
+    throw ParameterError("--resume", "the spec changed since the journals were written: " + changes +
+                                         "; restore it, or delete the journals and run without --resume");
+}
+
+/// The merged CSV, written as a whole or not at all.
+long writeCsvFile(const fs::path& csv, const std::string& head, const std::map<long, std::string>& rows) {
+  AtomicFile out(csv);
+  std::string buffer = head + "\n";
+  long failed = 0;
+  for (const auto& [index, line] : rows) {
+    buffer += line + "\n";
+    failed += line.back() != ',' ? 1 : 0;  // the last field, error, is empty on success
+    if (buffer.size() > (1u << 20)) out.write(buffer), buffer.clear();
+  }
+  out.write(buffer);
+  out.commit();
+  return failed;
+}
 
 }  // namespace
 
+OutputPath checkSweepOutput(const std::string& typed, const std::string& option) {
+  OutputPath path = resolveOutputPath(typed, option);
+  std::error_code ec;
+  const fs::file_status status = fs::status(path.absolute, ec);
+  if (path.typed_as_folder || fs::is_directory(status))
+    throw ParameterError(path.shown, "is a folder; a sweep writes one CSV file (e.g. " + option + " " +
+                                         (path.absolute / "sweep.csv").lexically_relative(fs::current_path()).string() + ")");
+  if (fs::exists(status)) {
+    if (!fs::is_regular_file(status)) throw ParameterError(path.shown, "exists and is not a regular file");
+    std::ifstream in(path.absolute);
+    std::string first;
+    std::getline(in, first);
+    if (!isSweepHeader(first))
+      throw ParameterError(path.shown, "exists and is not a vmc sweep CSV; refusing to replace it (choose another name)");
+  }
+  return path;
+}
+
 SweepSummary runSweep(const SweepSpec& spec, const SweepOptions& options, const ProcessGroup& group) {
   if (options.threads < 1) throw ParameterError("j", options.threads, "needs at least one thread");
+  const fs::path& csv = options.out_csv;
   const std::vector<std::vector<double>> points = spec.points();
   const std::string head = header(spec);
-  const size_t fields = fieldCount(head);
-  if (!options.resume && !journals(options.out_csv).empty())
-    throw ParameterError("out", "journals of an interrupted sweep exist next to " + options.out_csv +
-                                    ": run with --resume to finish it, or delete them");
+  const size_t fields = splitCsvLine(head).size();
+  const SweepRecord record = sweepRecord(spec);
+  const std::string hash = recordHash(record);
+  const bool have_journals = !journals(csv).empty(), have_record = fs::exists(recordPath(csv));
+  if (!options.resume && (have_journals || have_record))
+    throw ParameterError(options.shown, "journals of an interrupted sweep exist beside it: run with --resume to finish "
+                                        "it, or delete them");
+  std::map<long, std::string> done;
+  if (options.resume) {
+    checkResumable(csv, record, have_journals);
+    done = readJournals(csv, fields, hash, points);
+  }
   group.barrier();  // every rank has looked before any rank writes
-  std::map<long, std::string> done = options.resume ? readJournals(options.out_csv, fields) : std::map<long, std::string>{};
+  if (group.rank() == 0 && !have_record) {
+    AtomicFile file(recordPath(csv));
+    file.write(recordText(record));
+    file.commit();
+  }
 
   std::vector<long> todo;
   for (long i = group.rank(); i < static_cast<long>(points.size()); i += group.size())
@@ -122,49 +177,33 @@ SweepSummary runSweep(const SweepSpec& spec, const SweepOptions& options, const 
   summary.points = static_cast<long>(points.size());
   summary.reused = static_cast<long>(done.size());
 
-  const fs::path journal = fs::absolute(options.out_csv).parent_path() /
-                           (journalPrefix(options.out_csv) + std::to_string(group.rank()) + "." +
-                            std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
-  std::FILE* out = std::fopen(journal.c_str(), "ab");
-  if (!out) throw std::runtime_error("cannot write " + journal.string());
+  const fs::path journal_path = csv.parent_path() / (journalPrefix(csv) + std::to_string(group.rank()) + "." +
+                                                     std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
+  AppendFile journal(journal_path);
+  journal.write(kJournalHeader + hash + "\n");
   std::mutex write_lock;
   std::atomic<long> completed{0};
   const ProgressBar progress(options.progress && group.rank() == 0, "vmc sweep");
   const long total = static_cast<long>(todo.size());
-  try {
-    runParallel(todo.size(), options.threads, [&](size_t k) {
-      const std::string line = row(spec, todo[k], points[todo[k]]) + "\n";
-      std::lock_guard<std::mutex> lock(write_lock);
-      std::fwrite(line.data(), 1, line.size(), out);
-      std::fflush(out);  // in the kernel's hands from here: survives SIGKILL of this process
-      const long done_now = ++completed;
-      progress.update(static_cast<double>(done_now) / total, std::to_string(done_now) + "/" + std::to_string(total) + " points");
-    });
-  } catch (...) {
-    std::fclose(out);
-    throw;
-  }
-  std::fclose(out);
+  runParallel(todo.size(), options.threads, [&](size_t k) {
+    const std::string line = row(spec, todo[k], points[todo[k]]) + "\n";
+    std::lock_guard<std::mutex> lock(write_lock);
+    journal.write(line);  // one write(2): in the kernel's hands from here, survives SIGKILL of this process
+    const long done_now = ++completed;
+    progress.update(static_cast<double>(done_now) / total, std::to_string(done_now) + "/" + std::to_string(total) + " points");
+  });
+  journal.close();
   summary.computed = completed;
   group.barrier();  // all ranks' journals complete
 
   if (group.rank() == 0) {
-    const std::map<long, std::string> all = readJournals(options.out_csv, fields);
+    const std::map<long, std::string> all = readJournals(csv, fields, hash, points);
     if (static_cast<long>(all.size()) != summary.points)
       throw std::runtime_error("sweep: " + std::to_string(all.size()) + " of " + std::to_string(summary.points) +
                                " points in the journals; the journals are kept, rerun with --resume");
-    const std::string tmp = options.out_csv + ".tmp";
-    {
-      std::ofstream csv(tmp, std::ios::binary);
-      csv << head << "\n";
-      for (const auto& [index, line] : all) {
-        csv << line << "\n";
-        summary.failed += line.back() != ',' ? 1 : 0;  // the last field, error, is empty on success
-      }
-      if (!csv) throw std::runtime_error("cannot write " + tmp);
-    }
-    fs::rename(tmp, options.out_csv);
-    for (const fs::path& j : journals(options.out_csv)) fs::remove(j);
+    summary.failed = writeCsvFile(csv, head, all);
+    for (const fs::path& j : journals(csv)) fs::remove(j);
+    fs::remove(recordPath(csv));
   }
   group.barrier();
   return summary;

@@ -13,6 +13,7 @@ file(GLOB VMC_TEST_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/sweeps/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/simulation/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/plots/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp
 )
 add_executable(vmc_tests ${VMC_TEST_SOURCES})
 target_link_libraries(vmc_tests PRIVATE vmc_cli_lib GTest::gtest_main)
@@ -32,6 +33,14 @@ target_link_libraries(vmc_sim_cli_tests PRIVATE nlohmann_json::nlohmann_json GTe
 target_compile_definitions(vmc_sim_cli_tests PRIVATE VMC_BINARY="$<TARGET_FILE:vmc>" VMC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(vmc_sim_cli_tests vmc)
 gtest_discover_tests(vmc_sim_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# Issue 9, file safety end to end: --out rules, safe replace, resume records, checked writes, locks.
+add_executable(vmc_file_safety_tests cli/file_safety_test.cpp)
+target_link_libraries(vmc_file_safety_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(vmc_file_safety_tests PRIVATE VMC_BINARY="$<TARGET_FILE:vmc>" VMC_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                                         VMC_PROJECT_VERSION="${PROJECT_VERSION}")
+add_dependencies(vmc_file_safety_tests vmc)
+gtest_discover_tests(vmc_file_safety_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 find_program(VMC_MPIRUN_EXECUTABLE mpirun)
 if(NOT VMC_MPIRUN_EXECUTABLE)

@@ -19,9 +19,11 @@ struct CommandResult {
   std::string out, err;
 };
 
-inline CommandResult vmc(const std::string& args) {
+/// Runs `vmc ARGS` through the shell (so ARGS may redirect stdout), in folder `dir` when given.
+inline CommandResult vmc(const std::string& args, const fs::path& dir = {}) {
   const fs::path err_file = fs::temp_directory_path() / ("vmc_cli_err_" + std::to_string(::getpid()));
-  const std::string cmd = std::string(VMC_BINARY) + " " + args + " 2>" + err_file.string();
+  const std::string cd = dir.empty() ? std::string() : "cd '" + dir.string() + "' && ";
+  const std::string cmd = cd + std::string(VMC_BINARY) + " " + args + " 2>" + err_file.string();
   FILE* pipe = popen(cmd.c_str(), "r");
   std::string out;
   std::array<char, 4096> buf{};
