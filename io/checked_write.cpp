@@ -7,6 +7,7 @@
 #include <vector>
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace vmc {
@@ -32,10 +33,12 @@ void writeFile(const fs::path& path, std::string_view text, const std::string& s
   const std::string name = shown_as.empty() ? path.string() : shown_as;
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
   if (fd < 0) throw IoError::fromErrno(name, errno);
+  struct stat opened{};
+  const bool regular = ::fstat(fd, &opened) == 0 && S_ISREG(opened.st_mode);
   int error = writeAll(fd, text);
   if (::close(fd) != 0 && error == 0) error = errno;  // NFS and some filesystems report ENOSPC only here
   if (error != 0) {
-    ::unlink(path.c_str());
+    if (regular) ::unlink(path.c_str());  // the half file; never a device (/dev/full) or a pipe
     throw IoError::fromErrno(name, error);
   }
 }

@@ -12,7 +12,8 @@
 namespace vmc {
 
 /// Creates or truncates `path`, writes `text`, flushes and closes it; throws IoError naming
-/// `shown_as` (default: the path) and the cause. On failure the partial file is removed.
+/// `shown_as` (default: the path) and the cause. On failure a partial regular file is removed
+/// (a device or a pipe named by the path is left alone).
 void writeFile(const std::filesystem::path& path, std::string_view text, const std::string& shown_as = "");
 
 /// Makes std::cout write through a buffer of ours straight to file descriptor 1 that remembers

@@ -1,5 +1,6 @@
 // The io/ building blocks on their own: locks, output folders, checked writes, CSV text.
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -107,6 +108,7 @@ TEST_F(IoTest, WritesToAFullDeviceThrowNamingTheCause) {
   } catch (const IoError& e) {
     EXPECT_EQ(std::string(e.what()), "the-file.csv: No space left on device");
   }
+  ASSERT_TRUE(fs::is_character_file("/dev/full")) << "a failed write must never remove what it wrote to";
   AppendFile journal("/dev/full");
   EXPECT_THROW(journal.write("0,1,2\n"), IoError);
 }
@@ -120,7 +122,7 @@ TEST_F(IoTest, AnAtomicFileReplacesItsTargetOnlyOnCommit) {
     EXPECT_EQ(read(target), "old");
   }  // not committed
   EXPECT_EQ(read(target), "old");
-  EXPECT_FALSE(fs::exists(dir_ / ".w.csv.tmp-" + std::to_string(::getpid())));
+  EXPECT_FALSE(fs::exists(dir_ / (".w.csv.tmp-" + std::to_string(::getpid()))));
   {
     AtomicFile f(target);
     f.write("new");
