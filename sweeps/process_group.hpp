@@ -3,6 +3,10 @@
 // MPI is initialised only when the process was started by mpirun (OMPI_COMM_WORLD_SIZE or
 // PMI_SIZE set), so a plain `vmc sweep` never touches it.
 
+#include <atomic>
+#include <memory>
+#include <mutex>
+
 namespace vmc {
 
 class ProcessGroup {
@@ -21,10 +25,33 @@ class ProcessGroup {
   [[noreturn]] void abort(int code) const;
   /// True when launched by mpirun but built without MPI: every rank would redo every point.
   static bool launchedWithoutSupport();
+  bool distributed() const { return initialised_; }
 
  private:
   int rank_ = 0, size_ = 1;
   bool initialised_ = false;
+};
+
+/// A count shared by every rank of a group, for handing out work dynamically: each fetchAdd
+/// returns the count before adding, to whichever rank and thread asks first. Under MPI it is one
+/// long in a window on rank 0, updated with MPI_Fetch_and_op under a passive-target lock (no
+/// rank has to serve it); with one process, an atomic. Construction is collective, and so is
+/// destruction unless an exception is unwinding (the group is then aborted, not waited for).
+class SharedCounter {
+ public:
+  explicit SharedCounter(const ProcessGroup& group);
+  ~SharedCounter();
+  SharedCounter(const SharedCounter&) = delete;
+  SharedCounter& operator=(const SharedCounter&) = delete;
+
+  /// Thread-safe.
+  long fetchAdd(long increment);
+
+ private:
+  struct Window;
+  std::unique_ptr<Window> window_;
+  std::mutex lock_;  ///< one MPI call at a time from this process (MPI_THREAD_SERIALIZED)
+  std::atomic<long> local_{0};
 };
 
 }  // namespace vmc

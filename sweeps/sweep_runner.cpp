@@ -1,5 +1,6 @@
 #include "sweeps/sweep_runner.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <fstream>
@@ -170,9 +171,14 @@ SweepSummary runSweep(const SweepSpec& spec, const SweepOptions& options, const 
     file.commit();
   }
 
+  // Every rank lists the same missing points; chunks of them go to whichever rank and thread asks
+  // next (a shared counter), so ranks stay busy whatever the points cost. Small chunks keep the
+  // tail short, at least one per ~20 asks per worker keeps the counter's traffic low.
   std::vector<long> todo;
-  for (long i = group.rank(); i < static_cast<long>(points.size()); i += group.size())
+  for (long i = 0; i < static_cast<long>(points.size()); ++i)
     if (!done.count(i)) todo.push_back(i);
+  const long total = static_cast<long>(todo.size());
+  const long chunk = std::clamp<long>(total / (20L * group.size() * options.threads), 1, 256);
   SweepSummary summary;
   summary.points = static_cast<long>(points.size());
   summary.reused = static_cast<long>(done.size());
@@ -183,14 +189,24 @@ SweepSummary runSweep(const SweepSpec& spec, const SweepOptions& options, const 
   journal.write(kJournalHeader + hash + "\n");
   std::mutex write_lock;
   std::atomic<long> completed{0};
+  std::atomic<bool> stop{false};
+  SharedCounter next_chunk(group), finished(group);  // finished: every rank's points, for rank 0's progress
   const ProgressBar progress(options.progress && group.rank() == 0, "vmc sweep");
-  const long total = static_cast<long>(todo.size());
-  runParallel(todo.size(), options.threads, [&](size_t k) {
-    const std::string line = row(spec, todo[k], points[todo[k]]) + "\n";
-    std::lock_guard<std::mutex> lock(write_lock);
-    journal.write(line);  // one write(2): in the kernel's hands from here, survives SIGKILL of this process
-    const long done_now = ++completed;
-    progress.update(static_cast<double>(done_now) / total, std::to_string(done_now) + "/" + std::to_string(total) + " points");
+  runParallel(static_cast<size_t>(options.threads), options.threads, [&](size_t) {
+    try {
+      for (long first; !stop && (first = next_chunk.fetchAdd(chunk)) < total;)
+        for (long k = first; k < std::min(first + chunk, total) && !stop; ++k) {
+          const std::string line = row(spec, todo[k], points[todo[k]]) + "\n";
+          const std::lock_guard<std::mutex> lock(write_lock);
+          journal.write(line);  // one write(2): in the kernel's hands from here, survives SIGKILL of this process
+          ++completed;
+          const long all_ranks = finished.fetchAdd(1) + 1;
+          progress.update(static_cast<double>(all_ranks) / total, std::to_string(all_ranks) + "/" + std::to_string(total) + " points");
+        }
+    } catch (...) {
+      stop = true;
+      throw;
+    }
   });
   journal.close();
   summary.computed = completed;

@@ -2,8 +2,11 @@
 // Running a sweep: worker threads within a process, ranks across processes (MPI), results
 // streamed to per-rank journals as points complete, merged into one CSV sorted by point index.
 //
-// The final file does not depend on the partition (threads, ranks): rows are formatted
-// deterministically (%.17g) and sorted by index. A killed sweep leaves its journals
+// Work is handed out dynamically: chunks of the missing points go to whichever thread of
+// whichever rank asks next (a SharedCounter), so simulation points costing 0.1 s or 10 s keep
+// every rank busy; rank 0's progress bar counts every rank's points. The final file does not
+// depend on the partition (threads, ranks): rows are formatted deterministically (%.17g) and
+// sorted by index. A killed sweep leaves its journals
 // (`NAME.journal.RANK.STAMP` beside the CSV, each opening with the hash of the sweep's record)
 // and the record itself (`NAME.journal.record`, see sweep_record.hpp). `--resume` refuses, with
 // exit 2 naming what changed, journals of another spec or another vmc version, and any row whose
@@ -31,7 +34,7 @@ struct SweepOptions {
 };
 
 struct SweepSummary {
-  long points = 0, computed = 0, reused = 0, failed = 0;
+  long points = 0, computed = 0, reused = 0, failed = 0;  ///< computed: by this rank
 };
 
 /// The CSV path checked before any work, writing nothing: resolveOutputPath's rules, plus a

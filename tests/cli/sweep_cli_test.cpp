@@ -1,10 +1,13 @@
-// `vmc sweep` end to end: the same file from threads and from MPI ranks, a SIGKILLed sweep
-// resumed to the same file, failing points recorded, the shipped example specs run.
+// `vmc sweep` end to end: the same file from threads and from MPI ranks, ranks taking chunks of
+// work dynamically, a SIGKILLed sweep resumed to the same file, failing points recorded, the
+// shipped example specs run.
 
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <set>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -85,6 +88,53 @@ TEST(SweepCommand, KilledSweepResumesToTheSameFile) {
   ASSERT_EQ(shell(std::string(VMC_BINARY) + " sweep " + spec + " -j 2 --resume --out " + killed.string()), 0);
   EXPECT_EQ(slurp(killed), slurp(reference));
   EXPECT_EQ(journalLines(killed), 0);
+}
+
+TEST(SweepCommand, MpiRanksTakeChunksDynamicallyAndTheFileIsTheSame) {
+  const std::string mpirun = VMC_MPIRUN;
+  ASSERT_FALSE(mpirun.empty()) << "mpirun not found at configure time (install openmpi-bin)";
+  const std::string spec = kSpecs + "sweep-ks-wv.toml";
+  const fs::path reference = scratch("dynamic_reference.csv"), ranks = scratch("dynamic_ranks.csv");
+  ASSERT_EQ(shell(std::string(VMC_BINARY) + " sweep " + spec + " -j 2 --out " + reference.string()), 0);
+  // Interrupt a 2-rank run part-way; its journals say which rank computed which point.
+  const pid_t pid = fork();
+  if (pid == 0) {
+    setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
+    setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
+    std::freopen("/dev/null", "w", stderr);
+    std::freopen("/dev/null", "w", stdout);
+    execl(mpirun.c_str(), mpirun.c_str(), "--oversubscribe", "--mca", "btl", "self,vader", "-np", "2", VMC_BINARY, "sweep",
+          spec.c_str(), "-j", "1", "--out", ranks.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  for (int i = 0; i < 4000 && journalLines(ranks) < 400; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  kill(pid, SIGTERM);  // mpirun forwards it to both ranks
+  int status = 0;
+  waitpid(pid, &status, 0);
+  std::map<int, std::set<long>> computed_by;
+  for (const auto& e : fs::directory_iterator(ranks.parent_path())) {
+    const std::string name = e.path().filename().string(), prefix = ranks.filename().string() + ".journal.";
+    if (name.rfind(prefix, 0) != 0 || name == prefix + "record") continue;
+    const int rank = std::stoi(name.substr(prefix.size()));
+    std::istringstream text(slurp(e.path()));
+    for (std::string line; std::getline(text, line) && !text.eof();)
+      if (!line.empty() && line[0] != '#') computed_by[rank].insert(std::stol(line.substr(0, line.find(','))));
+  }
+  ASSERT_FALSE(computed_by[0].empty());
+  ASSERT_FALSE(computed_by[1].empty()) << "rank 1 computed nothing before the interruption";
+  bool round_robin = true, consecutive_on_rank0 = false;
+  for (const auto& [rank, indices] : computed_by)
+    for (long i : indices) {
+      round_robin = round_robin && i % 2 == rank;
+      EXPECT_FALSE(rank == 0 && computed_by[1].count(i)) << "point " << i << " computed twice";
+      consecutive_on_rank0 = consecutive_on_rank0 || (rank == 0 && indices.count(i + 1));
+    }
+  EXPECT_FALSE(round_robin) << "rank r computed exactly the points i with i % 2 == r";
+  EXPECT_TRUE(consecutive_on_rank0) << "ranks take chunks of consecutive points";
+  const std::string env = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ";
+  ASSERT_EQ(shell(env + mpirun + " --oversubscribe --mca btl self,vader -np 2 " + VMC_BINARY + " sweep " + spec +
+                  " -j 1 --resume --out " + ranks.string()), 0);
+  EXPECT_EQ(slurp(ranks), slurp(reference));
 }
 
 TEST(SweepCommand, FailingPointsAreRecordedAndTheSweepGoesOn) {
