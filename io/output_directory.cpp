@@ -45,6 +45,21 @@ bool listedFiles(const fs::path& marker, std::set<std::string>& files) {
   return in_list;
 }
 
+/// Removes a staging folder, its marker last: a process still writing into it (a gnuplot whose
+/// vmc was SIGKILLed) can make the final rmdir fail, and the folder must then still carry the
+/// marker that lets a later run remove it.
+void removeStaging(const fs::path& folder) {
+  std::error_code ec;
+  for (int attempt = 0; attempt < 50; ++attempt) {
+    for (const auto& entry : fs::directory_iterator(folder, ec))
+      if (entry.path().filename() != OutputDirectory::kMarker) fs::remove_all(entry.path(), ec);
+    fs::remove(folder / OutputDirectory::kMarker, ec);
+    if (fs::remove(folder, ec) || !fs::exists(folder)) return;
+    std::ofstream(folder / OutputDirectory::kMarker) << "written by vmc: a staging folder still being removed\n";
+    ::usleep(20000);
+  }
+}
+
 bool processIsGone(pid_t pid) { return pid > 0 && ::kill(pid, 0) != 0 && errno == ESRCH; }
 
 /// The PID in ".NAME.partial-PID" or ".NAME.old-PID", 0 when the name is not of that form.
@@ -77,8 +92,7 @@ OutputDirectory::OutputDirectory(const std::string& typed, const std::string& op
 
 OutputDirectory::~OutputDirectory() {
   if (committed_ || staging_.empty()) return;
-  std::error_code ignored;
-  fs::remove_all(staging_, ignored);
+  removeStaging(staging_);
 }
 
 std::string OutputDirectory::shown(const std::string& name) const {
@@ -118,10 +132,11 @@ void OutputDirectory::removeStaleStaging() const {
   for (const auto& entry : fs::directory_iterator(parent, ec)) {
     const pid_t pid = stagingPid(entry.path().filename().string(), name);
     if (pid == 0 || pid == ::getpid() || !processIsGone(pid)) continue;
+    // Ours: it carries the marker, or it is empty (killed between its mkdir and its marker).
     std::error_code status_ec;
-    if (!fs::is_directory(fs::symlink_status(entry.path(), status_ec)) || !fs::exists(entry.path() / kMarker, status_ec)) continue;
-    std::error_code ignored;
-    fs::remove_all(entry.path(), ignored);
+    if (!fs::is_directory(fs::symlink_status(entry.path(), status_ec))) continue;
+    if (!fs::exists(entry.path() / kMarker, status_ec) && !fs::is_empty(entry.path(), status_ec)) continue;
+    removeStaging(entry.path());
   }
 }
 
@@ -140,7 +155,7 @@ void OutputDirectory::commit() {
   }
   if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target.c_str(), RENAME_EXCHANGE) == 0) {
     committed_ = true;
-    fs::remove_all(staging_, ec);  // the old folder now; a failure leaves it for the next run to clear
+    removeStaging(staging_);  // the old folder now; a failure leaves it, marked, for the next run to clear
     return;
   }
   if (errno != EINVAL && errno != ENOSYS && errno != ENOTSUP) throw IoError::fromErrno(shown(""), errno);

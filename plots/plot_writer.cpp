@@ -169,13 +169,15 @@ std::string runGnuplot(const fs::path& folder, const std::string& script) {
   const std::string err = log_fd >= 0 ? "'" + log_path + "'" : "/dev/null";
   // `|| true`: gnuplot's own exit status is judged below, from its messages and the images; a
   // non-zero one would make gnuplot-iostream print "pclose returned error" on stderr.
-  void (*previous)(int) = std::signal(SIGPIPE, SIG_IGN);  // a gnuplot that died must not kill vmc
+  struct IgnoreSigpipe {  // a gnuplot that died must not kill vmc with SIGPIPE
+    void (*previous)(int) = std::signal(SIGPIPE, SIG_IGN);
+    ~IgnoreSigpipe() { std::signal(SIGPIPE, previous); }
+  } ignore_sigpipe;
   {
     Gnuplot gp("cd '" + folder.string() + "' && gnuplot >/dev/null 2>" + err + " || true");
     gp << script << "exit\n";
     gp.flush();
   }  // the destructor waits for gnuplot to finish
-  std::signal(SIGPIPE, previous);
   std::ifstream in(log_path);
   std::string log((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (log_fd >= 0) ::unlink(log_path.c_str());

@@ -307,8 +307,14 @@ TEST(OutFolderSafety, StaleStagingOfDeadRunsIsRemovedOnlyWhenItIsVmcs) {
   const fs::path stale = staging(std::to_string(dead), true);
   const fs::path not_ours = staging(std::to_string(dead + 1000000), false);  // no marker: never touched
   const fs::path alive = staging(std::to_string(::getpid()), true);          // a live process's: never touched
+  const pid_t dead_too = fork();
+  if (dead_too == 0) _exit(0);
+  finish(dead_too);
+  const fs::path empty = dir / (".res.partial-" + std::to_string(dead_too));  // killed before its marker was written
+  fs::create_directories(empty);
   ASSERT_EQ(vmc("analyze --out res", dir).exit_code, 0);
   EXPECT_FALSE(fs::exists(stale));
+  EXPECT_FALSE(fs::exists(empty));
   EXPECT_TRUE(fs::exists(not_ours / "half.csv"));
   EXPECT_TRUE(fs::exists(alive / "half.csv"));
   EXPECT_TRUE(completeOutputFolder(dir / "res"));
@@ -332,9 +338,17 @@ TEST(OutFolderSafety, AKilledReplacementAlwaysLeavesACompleteFolder) {
     EXPECT_TRUE(completeOutputFolder(out)) << "kill " << k << " left an incomplete folder";
   }
   EXPECT_GT(killed, 3) << "too few runs were still going when killed";
-  ASSERT_EQ(vmc("analyze --out " + out.string()).exit_code, 0);
-  EXPECT_TRUE(entriesStartingWith(dir, ".res.partial-").empty()) << "the killed runs' staging folders are cleared";
-  EXPECT_TRUE(entriesStartingWith(dir, ".res.old-").empty());
+  // The next runs clear the killed runs' staging folders. A gnuplot orphaned by a SIGKILL may
+  // still be drawing into one for a moment: that folder keeps its marker and the next run takes it.
+  bool cleared = false;
+  for (int run = 0; run < 4 && !cleared; ++run) {
+    ASSERT_EQ(vmc("analyze --out " + out.string()).exit_code, 0);
+    for (const std::string& left : entriesStartingWith(dir, ".res.partial-"))
+      EXPECT_TRUE(fs::exists(dir / left / ".vmc-output")) << left << " lost its marker: no run would ever remove it";
+    cleared = entriesStartingWith(dir, ".res.partial-").empty() && entriesStartingWith(dir, ".res.old-").empty();
+    if (!cleared) std::this_thread::sleep_for(std::chrono::seconds(1));
+  }
+  EXPECT_TRUE(cleared) << "the killed runs' staging folders are never cleared";
 }
 
 // ---- case 4: --resume checks what the journals were computed from ----
@@ -535,7 +549,7 @@ TEST(OutputLocks, TwoResumesOfOneSweepNeverTouchEachOthersJournals) {
 
 TEST(NothingToDraw, IdealAndBandLimitedActuatorsPlotWithoutError) {
   const fs::path dir = folder("nothing");
-  for (const std::string& actuator : {"ideal", "bandlimited"}) {
+  for (const std::string actuator : {"ideal", "bandlimited"}) {
     const CommandResult r = vmc("analyze --actuator " + actuator + " --out " + (dir / actuator).string());
     EXPECT_EQ(r.exit_code, 0) << actuator << ": " << r.err;
     EXPECT_EQ(lines(r.err), 1) << r.err;  // only "wrote ..."
