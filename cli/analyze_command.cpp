@@ -1,13 +1,13 @@
 #include "cli/analyze_command.hpp"
 
-#include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include "analysis/realisability/realisability_report.hpp"
 #include "cli/report_command.hpp"
 #include "plots/analysis_plots.hpp"
 #include "reports/analysis_report.hpp"
-#include "reports/output_directory.hpp"
+#include "io/checked_write.hpp"
 #include "reports/run_metadata.hpp"
 
 namespace vmc::cli {
@@ -25,26 +25,25 @@ AnalyzeCommand::AnalyzeCommand(CLI::App& parent) {
 }
 
 int AnalyzeCommand::run() {
-  if (!report_.empty()) checkReportTarget("--report", report_);
+  if (app_->count("--report")) checkReportTarget("--report", report_);
   const ProblemConfig config = flags_->resolve();
   const LinearVmcProblem problem = config.build();
+  std::optional<OutputDirectory> out = openOutput(out_dir_);
+  std::optional<OutputDirectory> scratch = openReportScratch(report_, out.has_value(), "analyze");
   const RealisabilityReport report = analyzeRealisability(problem, config["wb"], config["wenv"]);
   const nlohmann::json json = analysisJson(report, config.relevantValues(), config.actuator);
-  if (json_) std::cout << json.dump(2) << "\n";
-  else printAnalysisTable(std::cout, report, config.relevantValues(), config.actuator);
-  const std::filesystem::path folder = out_dir_.empty() && !report_.empty() ? scratchOutputFolder("analyze") : std::filesystem::path(out_dir_);
-  if (!folder.empty()) {
-    OutputDirectory out(folder);
+  std::ostringstream text;
+  if (json_) text << json.dump(2) << "\n";
+  else printAnalysisTable(text, report, config.relevantValues(), config.actuator);
+  writeStdout(text.str());
+  if (OutputDirectory* folder = out ? &*out : scratch ? &*scratch : nullptr) {
     nlohmann::json recorded = json;
     recorded["run"] = runJson(command_line_);
-    std::ofstream(out.file("analysis.json")) << recorded.dump(2) << "\n";
-    writeAnalysisPlots(out, problem, report, config.relevantValues());
-    out.commit();
-    if (!out_dir_.empty()) std::cerr << "vmc analyze: wrote results and plots to " << out.target().string() << "\n";
-  }
-  if (!report_.empty()) {
-    writeReport("analyze", {folder}, report_);
-    if (out_dir_.empty()) std::filesystem::remove_all(folder);
+    folder->writeFile("analysis.json", recorded.dump(2) + "\n");
+    writeAnalysisPlots(*folder, problem, report, config.relevantValues());
+    folder->commit();
+    if (out) std::cerr << "vmc analyze: wrote results and plots to " << out->target().string() << "\n";
+    if (!report_.empty()) finishReport("analyze", *folder, report_, scratch.has_value());
   }
   return 0;
 }

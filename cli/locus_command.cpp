@@ -1,7 +1,7 @@
 #include "cli/locus_command.hpp"
 
-#include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include "analysis/loci/parameter_locus.hpp"
 #include "analysis/realisability/closed_loop.hpp"
@@ -9,7 +9,7 @@
 #include "cli/report_command.hpp"
 #include "plots/analysis_plots.hpp"
 #include "reports/analysis_report.hpp"
-#include "reports/output_directory.hpp"
+#include "io/checked_write.hpp"
 #include "reports/run_metadata.hpp"
 
 namespace vmc::cli {
@@ -33,7 +33,7 @@ LocusCommand::LocusCommand(CLI::App& parent) {
 }
 
 int LocusCommand::run() {
-  if (!report_.empty()) checkReportTarget("--report", report_);
+  if (app_->count("--report")) checkReportTarget("--report", report_);
   const ProblemConfig base = flags_->resolve();
   if (!base.values.count(param_)) throw ParameterError("param", "unknown parameter '" + param_ + "'");
   if (!base.affectsProblem(param_))
@@ -47,27 +47,26 @@ int LocusCommand::run() {
   };
   poles_at(from_);  // both ends must be valid parameter values: fail before any work
   poles_at(to_);
+  std::optional<OutputDirectory> out = openOutput(out_dir_);
+  std::optional<OutputDirectory> scratch = openReportScratch(report_, out.has_value(), "locus");
   LocusOptions options;
   options.from = from_;
   options.to = to_;
   options.max_move_fraction = max_move_;
   const Locus locus = computeLocus(poles_at, options);
   const nlohmann::json json = locusJson(locus, param_, from_, to_);
-  if (json_) std::cout << json.dump() << "\n";
-  else printLocusTable(std::cout, locus, param_, from_, to_);
-  const std::filesystem::path folder = out_dir_.empty() && !report_.empty() ? scratchOutputFolder("locus") : std::filesystem::path(out_dir_);
-  if (!folder.empty()) {
-    OutputDirectory out(folder);
+  std::ostringstream text;
+  if (json_) text << json.dump() << "\n";
+  else printLocusTable(text, locus, param_, from_, to_);
+  writeStdout(text.str());
+  if (OutputDirectory* folder = out ? &*out : scratch ? &*scratch : nullptr) {
     nlohmann::json recorded = json;
     recorded["run"] = runJson(command_line_);
-    std::ofstream(out.file("locus.json")) << recorded.dump() << "\n";
-    writeLocusPlots(out, locus, param_);
-    out.commit();
-    if (!out_dir_.empty()) std::cerr << "vmc locus: wrote results and plots to " << out.target().string() << "\n";
-  }
-  if (!report_.empty()) {
-    writeReport("locus", {folder}, report_);
-    if (out_dir_.empty()) std::filesystem::remove_all(folder);
+    folder->writeFile("locus.json", recorded.dump() + "\n");
+    writeLocusPlots(*folder, locus, param_);
+    folder->commit();
+    if (out) std::cerr << "vmc locus: wrote results and plots to " << out->target().string() << "\n";
+    if (!report_.empty()) finishReport("locus", *folder, report_, scratch.has_value());
   }
   return 0;
 }

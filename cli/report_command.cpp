@@ -52,13 +52,23 @@ void checkReportTarget(const std::string& field, const std::string& path) {
   }
 }
 
-fs::path scratchOutputFolder(const std::string& command) {
-  return fs::temp_directory_path() / ("vmc-" + command + "-report-" + std::to_string(::getpid()));
+std::optional<OutputDirectory> openReportScratch(const std::string& report, bool has_out, const std::string& command) {
+  if (report.empty() || has_out) return std::nullopt;
+  return std::optional<OutputDirectory>(std::in_place, reportScratchPath(command), "--report");
+}
+
+std::string reportScratchPath(const std::string& command) {
+  return (fs::temp_directory_path() / ("vmc-" + command + "-report-" + std::to_string(::getpid()))).string();
 }
 
 void writeReport(const std::string& command, const std::vector<fs::path>& folders, const std::string& html) {
   writeHtmlReport(folders, html);
   std::cerr << "vmc " << command << ": wrote the report " << html << "\n";
+}
+
+void finishReport(const std::string& command, const OutputDirectory& folder, const std::string& html, bool scratch) {
+  writeReport(command, {folder.target()}, html);
+  if (scratch) fs::remove_all(folder.target());
 }
 
 }  // namespace vmc::cli

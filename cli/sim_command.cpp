@@ -3,10 +3,12 @@
 #include <cmath>
 #include <iostream>
 #include <optional>
+#include <sstream>
 
 #include <unistd.h>
 
 #include "cli/report_command.hpp"
+#include "io/checked_write.hpp"
 #include "models/parameter_error.hpp"
 #include "reports/progress_bar.hpp"
 #include "reports/run_metadata.hpp"
@@ -113,11 +115,13 @@ SimCommand::SimCommand(CLI::App& parent) {
 
 int SimCommand::run() {
   if (list_) {
+    std::ostringstream text;
     for (const auto& sc : scenarioRegistry()) {
-      std::cout << sc->name() << ": " << sc->summary() << "\n";
+      text << sc->name() << ": " << sc->summary() << "\n";
       for (const auto& [name, p] : sc->parameters())
-        std::cout << "    " << name << " = " << p.value << " " << p.unit << "  (" << p.doc << ")\n";
+        text << "    " << name << " = " << p.value << " " << p.unit << "  (" << p.doc << ")\n";
     }
+    writeStdout(text.str());
     return 0;
   }
   if (scenario_.empty()) throw ParameterError("scenario", "is required (one of the names in vmc sim --list)");
@@ -156,7 +160,9 @@ int SimCommand::run() {
     options.ground = ground;
   }
   const ScenarioParameters parameters = withOverrides(scenario.parameters(), options.overrides);  // validated before any work
-  if (!report_.empty()) checkReportTarget("--report", report_);
+  if (app_->count("--report")) checkReportTarget("--report", report_);
+  std::optional<OutputDirectory> out = openOutput(out_dir_);  // refuse a bad --out before simulating
+  std::optional<OutputDirectory> scratch = openReportScratch(report_, out.has_value(), "sim");
   const bool terminal = isatty(STDERR_FILENO) && !json_;
 
   auto runOn = [&](SimulationEngine engine, const std::string& label) {
@@ -177,26 +183,23 @@ int SimCommand::run() {
     second = runOn(SimulationEngine::kMujoco, "mujoco");
     j["comparison"] = engineComparisonJson(run, *second);
   }
-  if (json_) std::cout << j.dump() << "\n";
+  std::ostringstream text;
+  if (json_) text << j.dump() << "\n";
   else {
-    printSimulationSummary(std::cout, run, context);
-    if (second) printEngineComparison(std::cout, run, *second);
+    printSimulationSummary(text, run, context);
+    if (second) printEngineComparison(text, run, *second);
   }
+  writeStdout(text.str());
   if (!run.sim.complete) std::cerr << "vmc sim: " << run.sim.failure << "\n";
-  const std::filesystem::path folder = out_dir_.empty() && !report_.empty() ? scratchOutputFolder("sim") : std::filesystem::path(out_dir_);
-  if (!folder.empty()) {
-    OutputDirectory out(folder);
+  if (OutputDirectory* folder = out ? &*out : scratch ? &*scratch : nullptr) {
     nlohmann::json recorded = j, params = nlohmann::json::object();
     for (const auto& [name, p] : parameters) params[name] = {{"value", p.value}, {"unit", p.unit}, {"doc", p.doc}};
     recorded["parameters"] = params;
     recorded["run"] = runJson(command_line_);
-    writeSimulationOutput(out, run, recorded, second ? &*second : nullptr);
-    out.commit();
-    if (!out_dir_.empty()) std::cerr << "vmc sim: wrote " << out.target().string() << (run.sim.complete ? "" : " (INCOMPLETE)") << "\n";
-  }
-  if (!report_.empty()) {
-    writeReport("sim", {folder}, report_);
-    if (out_dir_.empty()) std::filesystem::remove_all(folder);
+    writeSimulationOutput(*folder, run, recorded, second ? &*second : nullptr);
+    folder->commit();
+    if (out) std::cerr << "vmc sim: wrote " << out->target().string() << (run.sim.complete ? "" : " (INCOMPLETE)") << "\n";
+    if (!report_.empty()) finishReport("sim", *folder, report_, scratch.has_value());
   }
   if (!run.sim.complete) return 3;
   return run.pass && (!second || second->sim.complete) ? 0 : 1;

@@ -1,13 +1,14 @@
 #include "cli/tune_command.hpp"
 
-#include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <sstream>
 #include <thread>
 
 #include <nlohmann/json.hpp>
 
 #include "cli/report_command.hpp"
+#include "io/checked_write.hpp"
 #include "plots/plot_writer.hpp"
 #include "plots/quantity_labels.hpp"
 #include "reports/json_numbers.hpp"
@@ -39,9 +40,11 @@ nlohmann::json pointJson(const TuneSpec& spec, const TunePoint& p) {
 }  // namespace
 
 int TuneCommand::run() {
-  if (!report_.empty()) checkReportTarget("--report", report_);
+  if (app_->count("--report")) checkReportTarget("--report", report_);
   const TuneSpec spec = TuneSpec::load(spec_path_);
   const int threads = threads_ > 0 ? threads_ : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::optional<OutputDirectory> out = openOutput(out_dir_);
+  std::optional<OutputDirectory> scratch = openReportScratch(report_, out.has_value(), "tune");
   const TuneResult r = tune(spec, threads);
   nlohmann::json history = nlohmann::json::array();
   for (const auto& [k, f] : r.history) history.push_back({k, jsonNumber(f)});
@@ -55,39 +58,36 @@ int TuneCommand::run() {
                             {"start", pointJson(spec, r.start)},
                             {"history", history},
                             {"stop_reasons", r.stop_reasons}};
-  if (json_) std::cout << j.dump() << "\n";
+  std::ostringstream text;
+  if (json_) text << j.dump() << "\n";
   else {
-    std::cout << std::setprecision(10) << "vmc tune (" << spec.algorithm << ", " << spec.starts << " start(s), "
+    text << std::setprecision(10) << "vmc tune (" << spec.algorithm << ", " << spec.starts << " start(s), "
               << r.evaluations << " evaluations): " << j["objective"].get<std::string>() << "\n";
     for (size_t i = 0; i < spec.variables.size(); ++i)
-      std::cout << "  " << spec.variables[i].name << ": start " << r.start.params[i] << " -> best " << r.best.params[i] << "\n";
+      text << "  " << spec.variables[i].name << ": start " << r.start.params[i] << " -> best " << r.best.params[i] << "\n";
     for (size_t i = 0; i < spec.constraints.size(); ++i)
-      std::cout << "  " << spec.constraints[i].output << (spec.constraints[i].is_minimum ? " >= " : " <= ")
+      text << "  " << spec.constraints[i].output << (spec.constraints[i].is_minimum ? " >= " : " <= ")
                 << spec.constraints[i].bound << ": start " << r.start.constraint_values[i] << ", best "
                 << r.best.constraint_values[i] << "\n";
   }
-  const std::filesystem::path folder = out_dir_.empty() && !report_.empty() ? scratchOutputFolder("tune") : std::filesystem::path(out_dir_);
-  if (!folder.empty()) {
-    OutputDirectory out(folder);
+  writeStdout(text.str());
+  if (OutputDirectory* folder = out ? &*out : scratch ? &*scratch : nullptr) {
     nlohmann::json recorded = j, bounds = nlohmann::json::object();
     for (const TuneConstraint& c : spec.constraints) bounds[c.output] = {{"sense", c.is_minimum ? ">=" : "<="}, {"bound", c.bound}};
     recorded["constraint_bounds"] = bounds;
     recorded["run"] = runJson(command_line_);
-    std::ofstream(out.file("tune.json")) << recorded.dump(2) << "\n";
+    folder->writeFile("tune.json", recorded.dump(2) + "\n");
     std::vector<Row> rows;
     for (const auto& [k, f] : r.history) rows.push_back({static_cast<double>(k), f});
-    writeCsv(out, "history.csv", {"evaluation", "best_feasible_objective"}, rows);
+    writeCsv(*folder, "history.csv", {"evaluation", "best_feasible_objective"}, rows);
     const std::string objective_label =
         axisLabel(spec.maximize_variable.empty() ? spec.minimize_output : spec.maximize_variable);
-    renderFigures(out, {{"convergence",
-                         {{"Convergence: best feasible objective (" + j["objective"].get<std::string>() + ")", "evaluation",
-                           objective_label, false, false, {{"history.csv", 1, 2, "best so far", "lines lw 2 lc rgb '#0060ad'", "", 0}}, ""}}}});
-    out.commit();
-    if (!out_dir_.empty()) std::cerr << "vmc tune: wrote " << out.target().string() << "\n";
-  }
-  if (!report_.empty()) {
-    writeReport("tune", {folder}, report_);
-    if (out_dir_.empty()) std::filesystem::remove_all(folder);
+    renderFigures(*folder, {{"convergence",
+                             {{"Convergence: best feasible objective (" + j["objective"].get<std::string>() + ")", "evaluation",
+                               objective_label, false, false, {{"history.csv", 1, 2, "best so far", "lines lw 2 lc rgb '#0060ad'", "", 0}}, ""}}}});
+    folder->commit();
+    if (out) std::cerr << "vmc tune: wrote " << out->target().string() << "\n";
+    if (!report_.empty()) finishReport("tune", *folder, report_, scratch.has_value());
   }
   return 0;
 }

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -129,7 +128,7 @@ size_t firstRowAt(const std::vector<double>& t, double t_from_s) {
 /// on its own values to at most max_points.
 void writeSeriesBlocks(const OutputDirectory& out, const std::string& file, const TraceTable& trace,
                        const TraceFigureSpec& spec, double t_from_s, size_t max_points) {
-  std::ofstream f(out.file(file));
+  std::ostringstream f;
   const std::vector<double> t_all = trace.values(kTime);
   const size_t first = firstRowAt(t_all, t_from_s);
   const std::vector<double> t(t_all.begin() + first, t_all.end());
@@ -142,7 +141,7 @@ void writeSeriesBlocks(const OutputDirectory& out, const std::string& file, cons
       for (size_t i : plotRowIndices(y, max_points)) f << number(t[i]) << "," << number(y[i]) << "\n";
       f << "\n\n";
     }
-  if (!f) throw std::runtime_error("cannot write " + out.file(file).string());
+  out.writeFile(file, f.str());
 }
 
 /// The y range a panel's data has after the first moments of the run, when the start alone would
@@ -334,7 +333,7 @@ std::string chainLabel(const StickChain& c) {
 /// One block per chain (gnuplot `index k`), one blank-line separated polyline per snapshot in it.
 void writeSnapshots(const OutputDirectory& out, const std::string& file, const TraceTable& trace,
                     const StickFigureSpec& spec, Extent& extent) {
-  std::ofstream f(out.file(file));
+  std::ostringstream f;
   const std::vector<double> t = trace.values(kTime);
   const std::vector<size_t> rows = snapshotRows(t, spec.snapshot_period_s);
   for (const StickChain& c : spec.chains) {
@@ -350,7 +349,7 @@ void writeSnapshots(const OutputDirectory& out, const std::string& file, const T
     }
     f << "\n";
   }
-  if (!f) throw std::runtime_error("cannot write " + out.file(file).string());
+  out.writeFile(file, f.str());
 }
 
 /// Rows keeping the shape of a path in both coordinates: the union of what each one keeps.
@@ -363,7 +362,7 @@ std::vector<size_t> pathRows(const std::vector<double>& x, const std::vector<dou
 /// One block per traced point, then (when given) a last block with the ground under the first one.
 void writePaths(const OutputDirectory& out, const std::string& file, const TraceTable& trace,
                 const StickFigureSpec& spec, Extent& extent) {
-  std::ofstream f(out.file(file));
+  std::ostringstream f;
   for (const std::string& p : spec.traced_paths) {
     const std::vector<double> x = trace.values(p + "_x_m"), z = trace.values(p + "_z_m");
     f << "# path of " << p << ": x_m,z_m\n";
@@ -377,7 +376,7 @@ void writePaths(const OutputDirectory& out, const std::string& file, const Trace
     for (size_t i : pathRows(x, g)) extent.add(x[i], g[i]), f << number(x[i]) << "," << number(g[i]) << "\n";
     f << "\n\n";
   }
-  if (!f) throw std::runtime_error("cannot write " + out.file(file).string());
+  out.writeFile(file, f.str());
 }
 
 std::string stickPlotCommand(const StickFigureSpec& spec, const std::string& snapshots, const std::string& paths) {
@@ -545,7 +544,7 @@ void writeOverlayFigure(const OutputDirectory& out, const std::string& name, con
   if (common.empty() || runs.empty()) throw std::invalid_argument("overlay '" + name + "': no column common to every run");
   for (const LabelledTrace& r : runs) checkTraceShape(*r.trace);
   const std::string file = name + ".dat";
-  std::ofstream data(out.file(file));
+  std::ostringstream data;
   double t_lo = HUGE_VAL, t_hi = -HUGE_VAL;
   for (const auto& [column, _] : common)
     for (const LabelledTrace& r : runs) {
@@ -555,8 +554,7 @@ void writeOverlayFigure(const OutputDirectory& out, const std::string& name, con
       for (size_t i : plotRowIndices(y, kOverviewPoints)) data << number(t[i]) << "," << number(y[i]) << "\n";
       data << "\n\n";
     }
-  data.close();  // gnuplot reads it below
-  if (!data) throw std::runtime_error("cannot write " + out.file(file).string());
+  out.writeFile(file, data.str());  // checked; gnuplot reads it below
   const int columns_per_row = 2, rows = static_cast<int>((common.size() + 1) / 2);
   const int width = 1000, height = 235 * rows + 45;
   const double top = 1.0 - 45.0 / height, cell = top / rows;

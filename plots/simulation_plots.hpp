@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "reports/output_directory.hpp"
+#include "io/output_directory.hpp"
 #include "simulation/figure_specs.hpp"
 #include "simulation/trace.hpp"
 

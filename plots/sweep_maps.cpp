@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "io/csv.hpp"
 #include "plots/plot_writer.hpp"
 #include "plots/sweep_grid.hpp"
 
@@ -37,12 +38,6 @@ Cell cellOf(const SweepGrid& g, const SweepGridPoint& p, const std::vector<doubl
 void writeCellRow(std::ostream& f, const Cell& c) {
   f << number(c.x) << "," << number(c.y) << "," << number(c.x_lo) << "," << number(c.x_hi) << "," << number(c.y_lo) << ","
     << number(c.y_hi);
-}
-
-void writeFile(const OutputDirectory& out, const std::string& name, const std::string& text) {
-  std::ofstream f(out.file(name));
-  f << text;
-  if (!f) throw std::runtime_error("cannot write " + out.file(name).string());
 }
 
 /// Segments on the shared edge of every pair of neighbouring cells on opposite sides of the pass
@@ -124,22 +119,22 @@ Figure mapFigure(const OutputDirectory& out, const SweepGrid& g, size_t k) {
     << "set tics out\nset style fill solid 1.0 noborder\nset key below horizontal\nset bmargin 5\n"
     << colourScale(output, finite);
   std::vector<std::string> items;
-  writeFile(out, stem + ".csv", cells.str());
+  out.writeFile(stem + ".csv", cells.str());
   // One cell per grid point, centred on it and coloured by its own value (not by an average of
   // corners, which turns flags into 0.25/0.5/0.75 and drops a row and a column).
   if (n_cells) items.push_back(quoted(stem + ".csv") + " using 1:2:3:4:5:6:7 with boxxyerror lc palette notitle");
   if (n_blank) {
-    writeFile(out, stem + "_blank.csv", blank.str());
+    out.writeFile(stem + "_blank.csv", blank.str());
     items.push_back(quoted(stem + "_blank.csv") + " using 1:2:3:4:5:6 with boxxyerror lc rgb '#f0f0f0' title \"no value\"");
   }
   if (n_failed) {
-    writeFile(out, stem + "_failed.csv", failed.str());
+    out.writeFile(stem + "_failed.csv", failed.str());
     items.push_back(quoted(stem + "_failed.csv") + " using 1:2:3:4:5:6 with boxxyerror lc rgb '#bdbdbd' notitle");
     items.push_back(quoted(stem + "_failed.csv") + " using 1:2 with points pt 2 ps 2 lw 2 lc rgb 'black' title " +
                     quoted("point failed with an error (" + std::to_string(n_failed) + ")"));
   }
   if (!boundary.empty()) {
-    writeFile(out, stem + "_boundary.csv", "# boundary segments: x,y\n" + boundary);
+    out.writeFile(stem + "_boundary.csv", "# boundary segments: x,y\n" + boundary);
     // Black on the two flag colours; magenta on viridis, which runs from dark purple to yellow.
     const std::string colour = isFlagOutput(output) ? "black" : "#e7298a";
     items.push_back(quoted(stem + "_boundary.csv") + " using 1:2 with lines lw 3 lc rgb '" + colour + "' title " +
@@ -156,11 +151,19 @@ Figure mapFigure(const OutputDirectory& out, const SweepGrid& g, size_t k) {
 
 }  // namespace
 
-void writeSweepMaps(const OutputDirectory& out, const SweepSpec& spec, const std::string& csv_path) {
+std::vector<std::string> writeSweepMaps(const OutputDirectory& out, const SweepSpec& spec, const std::string& csv_path) {
   const SweepGrid grid = readSweepGrid(spec, csv_path);
   std::vector<Figure> figures;
-  for (size_t k = 0; k < grid.outputs.size(); ++k) figures.push_back(mapFigure(out, grid, k));
+  std::vector<std::string> notes;
+  for (size_t k = 0; k < grid.outputs.size(); ++k) {
+    const bool any_value = std::any_of(grid.points.begin(), grid.points.end(), [&](const SweepGridPoint& p) {
+      return p.error.empty() && std::isfinite(p.outputs[k]);
+    });
+    if (any_value) figures.push_back(mapFigure(out, grid, k));
+    else notes.push_back("map of " + grid.outputs[k] + " skipped: no point has a finite value to draw");
+  }
   renderFigures(out, figures);
+  return notes;
 }
 
 }  // namespace vmc

@@ -6,15 +6,18 @@
 // pole 0, flags 0.5, steps 7.5) drawn between the cells on either side of it.
 
 #include <string>
+#include <vector>
 
-#include "reports/output_directory.hpp"
+#include "io/output_directory.hpp"
 #include "sweeps/sweep_spec.hpp"
 
 namespace vmc {
 
 /// Needs a Cartesian (grid or list) sweep of at least two parameters; reads the sweep's CSV.
 /// Writes map_OUTPUT.csv (one row per drawn cell: centre, edges, value), map_OUTPUT_failed.csv and
-/// map_OUTPUT_boundary.csv when there are any, and the figure map_OUTPUT (PNG, SVG, .gp).
-void writeSweepMaps(const OutputDirectory& out, const SweepSpec& spec, const std::string& csv_path);
+/// map_OUTPUT_boundary.csv when there are any, and the figure map_OUTPUT (PNG, SVG, .gp). An
+/// output with no finite value over the map (passivity_fail_lo where every point is passive) has
+/// nothing to draw: it is skipped, and the returned notes say so, one line each.
+std::vector<std::string> writeSweepMaps(const OutputDirectory& out, const SweepSpec& spec, const std::string& csv_path);
 
 }  // namespace vmc

@@ -1,5 +1,7 @@
 #include "reports/html_report.hpp"
 
+#include "io/checked_write.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -348,29 +350,14 @@ std::string htmlReport(const std::vector<fs::path>& folders) {
   return html.str();
 }
 
-namespace {
-void writeThroughTemporary(const fs::path& target, const std::string& text) {
-  const fs::path tmp = target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()));
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    f << text;
-    f.flush();
-    if (!f) {
-      std::error_code ignored;
-      fs::remove(tmp, ignored);
-      throw std::runtime_error("cannot write " + target.string());
-    }
-  }
-  fs::rename(tmp, target);
-}
-}  // namespace
-
 void writeHtmlReport(const std::vector<fs::path>& folders, const fs::path& html) {
   const std::string page = htmlReport(folders);  // every folder read before anything is written
   const fs::path target = fs::absolute(html);
   if (!fs::is_directory(target.parent_path()))
     throw ParameterError("--out '" + html.string() + "'", "its folder does not exist");
-  writeThroughTemporary(target, page);
+  AtomicFile file(target);  // checked, and never a half page in place
+  file.write(page);
+  file.commit();
 }
 
 std::string chromiumExecutable() {

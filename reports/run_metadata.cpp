@@ -1,12 +1,10 @@
 #include "reports/run_metadata.hpp"
 
-#ifndef VMC_VERSION
-#define VMC_VERSION "unknown"
-#endif
+#include "vmc_version.hpp"
 
 namespace vmc {
 
-std::string vmcVersion() { return VMC_VERSION; }
+std::string vmcVersion() { return kVersion; }
 
 namespace {
 std::string shellQuoted(const std::string& arg) {

@@ -8,7 +8,7 @@
 
 namespace vmc {
 
-/// The CMake project version vmc was built as (VMC_VERSION), e.g. "0.1.0".
+/// The CMake project version vmc was built as (vmc_version.hpp, generated), e.g. "0.1.0".
 std::string vmcVersion();
 
 /// argv joined with spaces, each argument quoted for a POSIX shell when it needs it; argv[0] is

@@ -1,8 +1,8 @@
 #include "reports/simulation_report.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <iomanip>
+#include <sstream>
 
 #include "plots/plot_writer.hpp"
 #include "plots/simulation_plots.hpp"
@@ -144,10 +144,13 @@ void writeSimulationOutput(const OutputDirectory& out, const ScenarioRun& run, c
       writeOverlayFigure(out, "engines", run.scenario + ": CVODE (solid) and MuJoCo's own stepping (dashed)",
                          {{"cvode", &trace}, {"mujoco", &second->sim.trace}}, overlayColumns(trace));
   }
-  std::ofstream(out.file("summary.json")) << summary.dump(2) << "\n";
-  if (!run.sim.complete)
-    std::ofstream(out.file("INCOMPLETE")) << "the run ended early: " << run.sim.failure << "\ntrace.csv holds the samples up to t = "
-                                          << run.sim.t_reached_s << " s (" << trace.rows.size() << " rows)\n";
+  out.writeFile("summary.json", summary.dump(2) + "\n");
+  if (!run.sim.complete) {
+    std::ostringstream note;
+    note << "the run ended early: " << run.sim.failure << "\ntrace.csv holds the samples up to t = " << run.sim.t_reached_s
+         << " s (" << trace.rows.size() << " rows)\n";
+    out.writeFile("INCOMPLETE", note.str());
+  }
 }
 
 }  // namespace vmc
