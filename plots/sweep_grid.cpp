@@ -5,22 +5,12 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "io/csv.hpp"
 #include "models/parameter_error.hpp"
 
 namespace vmc {
 
 namespace {
-
-std::vector<std::string> splitCsv(const std::string& line) {
-  std::vector<std::string> fields(1);
-  bool quoted = false;
-  for (char c : line) {
-    if (c == '"') quoted = !quoted;
-    else if (c == ',' && !quoted) fields.emplace_back();
-    else fields.back() += c;
-  }
-  return fields;
-}
 
 double number(const std::string& field) {
   if (field.empty()) return NAN;
@@ -49,7 +39,7 @@ SweepGrid readSweepGrid(const SweepSpec& spec, const std::string& csv_path) {
   std::ifstream csv(csv_path);
   std::string line;
   if (!csv || !std::getline(csv, line)) throw std::runtime_error("cannot read the sweep's CSV " + csv_path);
-  const std::vector<std::string> header = splitCsv(line);
+  const std::vector<std::string> header = splitCsvLine(line);
   const auto column = [&](const std::string& name) {
     const auto it = std::find(header.begin(), header.end(), name);
     if (it == header.end()) throw std::runtime_error(csv_path + " has no column '" + name + "'");
@@ -67,7 +57,7 @@ SweepGrid readSweepGrid(const SweepSpec& spec, const std::string& csv_path) {
   for (const std::string& o : spec.outputs) outputs.push_back(column(o));
   std::vector<std::vector<std::string>> rows;
   while (std::getline(csv, line))
-    if (!line.empty()) rows.push_back(splitCsv(line));
+    if (!line.empty()) rows.push_back(splitCsvLine(line));
   for (const auto& r : rows)
     if (r.size() < header.size()) throw std::runtime_error(csv_path + ": a row has fewer fields than the header");
   // The first slice of the further parameters: the values the first row has.
