@@ -22,6 +22,7 @@ add_compile_options(-Wall -Wextra)
 # Linear-systems core and the chapter 6-8 realisability analysis.
 add_library(vmc_analysis
   analysis/lti/polynomial.cpp
+  analysis/lti/eigenvalues.cpp
   analysis/lti/transfer_function.cpp
   analysis/lti/state_space.cpp
   analysis/lti/frequency_response.cpp
@@ -41,6 +42,17 @@ add_library(vmc_analysis
 )
 target_include_directories(vmc_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vmc_analysis PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus)
+# LAPACK (through LAPACKE, OpenBLAS underneath): zgesdd for all singular values, measured several
+# times faster than Eigen's JacobiSVD on 12x12 complex matrices, and dggevx for the zeros of the
+# passivity Hamiltonian pencil, where Eigen's real QZ does not converge (README, "Performance").
+# Optional: without it the build uses Eigen.
+find_library(VMC_LAPACKE_LIBRARY lapacke)
+find_library(VMC_OPENBLAS_LIBRARY openblas)
+if(VMC_LAPACKE_LIBRARY AND VMC_OPENBLAS_LIBRARY)
+  set_source_files_properties(analysis/lti/frequency_response.cpp analysis/lti/eigenvalues.cpp
+                              PROPERTIES COMPILE_DEFINITIONS VMC_HAVE_LAPACKE)
+  target_link_libraries(vmc_analysis PUBLIC ${VMC_LAPACKE_LIBRARY} ${VMC_OPENBLAS_LIBRARY})
+endif()
 
 # The virtual model language (thesis chapters 2-3, 5, 6.1) and the mechanisms written in it.
 file(GLOB VMC_MECHANISM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/models/mechanisms/*.cpp)

@@ -15,6 +15,8 @@ packages=(
   libnlopt-cxx-dev              # gain tuning
   libsundials-dev               # CVODE: the simulations' integrator
   libmujoco-dev                 # rigid-body dynamics behind the simulations (MJCF models)
+  liblapacke-dev libopenblas-dev  # zgesdd for singular values, faster than Eigen's JacobiSVD (README)
+  libboost-dev                  # Boost.Multiprecision: 50-digit references in the analysis tests
 )
 
 missing=()

@@ -7,6 +7,10 @@
 
 #include <Eigen/Eigenvalues>
 
+#ifdef VMC_HAVE_LAPACKE
+#include <lapacke.h>
+#endif
+
 namespace vmc {
 
 std::vector<double> logspace(double w_lo, double w_hi, int n) {
@@ -23,18 +27,20 @@ FrequencyResponseEvaluator::FrequencyResponseEvaluator(const StateSpace& sys) : 
   sys.validate();
   if (sys.states() == 0) return;
   Eigen::HessenbergDecomposition<Eigen::MatrixXd> hess(sys.A);
-  hessenberg_ = hess.matrixH();
+  const Eigen::MatrixXd h = hess.matrixH();
+  minus_hessenberg_ = -h.cast<Complex>();
   const Eigen::MatrixXd q = hess.matrixQ();
   b_in_basis_ = (q.transpose() * sys.B).cast<Complex>();
   c_in_basis_ = (sys.C * q).cast<Complex>();
 }
 
 namespace {
-// Solve (s I - H) X = RHS for upper-Hessenberg H by Gaussian elimination with partial pivoting
-// between adjacent rows (the only candidates): O(n^2) per right-hand side.
-Eigen::MatrixXcd solveShiftedHessenberg(const Eigen::MatrixXd& h, Complex s, Eigen::MatrixXcd rhs) {
-  const int n = static_cast<int>(h.rows());
-  Eigen::MatrixXcd m = -h.cast<Complex>();
+// Solve (s I - H) X = RHS in place for upper-Hessenberg H (given as -H, complex) by Gaussian
+// elimination with partial pivoting between adjacent rows (the only candidates): O(n^2) per
+// right-hand side. `m` and `rhs` are caller-owned scratch, so a grid allocates nothing per point.
+void solveShiftedHessenberg(const Eigen::MatrixXcd& minus_h, Complex s, Eigen::MatrixXcd& m, Eigen::MatrixXcd& rhs) {
+  const int n = static_cast<int>(minus_h.rows());
+  m = minus_h;
   m.diagonal().array() += s;
   for (int k = 0; k < n - 1; ++k) {
     if (std::abs(m(k + 1, k)) > std::abs(m(k, k))) {
@@ -46,22 +52,34 @@ Eigen::MatrixXcd solveShiftedHessenberg(const Eigen::MatrixXd& h, Complex s, Eig
     m.row(k + 1).tail(n - k) -= factor * m.row(k).tail(n - k);
     rhs.row(k + 1) -= factor * rhs.row(k);
   }
-  return m.triangularView<Eigen::Upper>().solve(rhs);
+  m.triangularView<Eigen::Upper>().solveInPlace(rhs);
 }
 }  // namespace
 
+void FrequencyResponseEvaluator::atPoint(Complex s, Eigen::MatrixXcd& out) const {
+  if (minus_hessenberg_.size() == 0) {
+    out = d_;
+    return;
+  }
+  thread_local Eigen::MatrixXcd m, x;
+  x = b_in_basis_;
+  solveShiftedHessenberg(minus_hessenberg_, s, m, x);
+  out = d_;
+  out.noalias() += c_in_basis_ * x;
+}
+
 Eigen::MatrixXcd FrequencyResponseEvaluator::atPoint(Complex s) const {
-  if (hessenberg_.size() == 0) return d_;
-  return c_in_basis_ * solveShiftedHessenberg(hessenberg_, s, b_in_basis_) + d_;
+  Eigen::MatrixXcd out;
+  atPoint(s, out);
+  return out;
 }
 
 Eigen::MatrixXcd FrequencyResponseEvaluator::at(double w) const { return atPoint(Complex(0.0, w)); }
 
 std::vector<Eigen::MatrixXcd> frequencyResponse(const StateSpace& sys, const std::vector<double>& w) {
   const FrequencyResponseEvaluator eval(sys);
-  std::vector<Eigen::MatrixXcd> out;
-  out.reserve(w.size());
-  for (double wi : w) out.push_back(eval.at(wi));
+  std::vector<Eigen::MatrixXcd> out(w.size());
+  for (size_t i = 0; i < w.size(); ++i) eval.atPoint(Complex(0.0, w[i]), out[i]);
   return out;
 }
 
@@ -74,6 +92,17 @@ std::vector<Complex> frequencyResponse(const TransferFunction& tf, const std::ve
 
 Eigen::VectorXd singularValues(const Eigen::MatrixXcd& m) {
   if (m.size() == 1) return Eigen::VectorXd::Constant(1, std::abs(m(0, 0)));
+#ifdef VMC_HAVE_LAPACKE
+  // zgesdd without vectors (divide and conquer; values by the dqds algorithm): full relative
+  // accuracy like the Jacobi SVD, measured several times faster (README, "Performance").
+  Eigen::MatrixXcd work = m;  // overwritten by LAPACK
+  Eigen::VectorXd values(std::min(m.rows(), m.cols()));
+  const lapack_int info =
+      LAPACKE_zgesdd(LAPACK_COL_MAJOR, 'N', static_cast<lapack_int>(m.rows()), static_cast<lapack_int>(m.cols()),
+                     reinterpret_cast<lapack_complex_double*>(work.data()), static_cast<lapack_int>(work.outerStride()),
+                     values.data(), nullptr, 1, nullptr, 1);
+  if (info == 0) return values;  // else (no convergence, never seen) fall through to Jacobi
+#endif
   return Eigen::JacobiSVD<Eigen::MatrixXcd>(m).singularValues();
 }
 

@@ -25,9 +25,11 @@ class FrequencyResponseEvaluator {
   Eigen::MatrixXcd at(double w_rad_s) const;
   /// G(s) at any complex point s.
   Eigen::MatrixXcd atPoint(Complex s) const;
+  /// The same into a caller's matrix (no allocation once `out` has the right size).
+  void atPoint(Complex s, Eigen::MatrixXcd& out) const;
 
  private:
-  Eigen::MatrixXd hessenberg_;
+  Eigen::MatrixXcd minus_hessenberg_;  // -H, so that s I - H is a copy and a diagonal shift
   Eigen::MatrixXcd b_in_basis_;  // Q^T B
   Eigen::MatrixXcd c_in_basis_;  // C Q
   Eigen::MatrixXcd d_;

@@ -1,5 +1,7 @@
 #include "analysis/lti/polynomial.hpp"
 
+#include "analysis/lti/eigenvalues.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -60,12 +62,33 @@ std::vector<Complex> Polynomial::roots() const {
   std::vector<Complex> result(zeros, Complex(0.0, 0.0));
   const int m = n - zeros;
   if (m == 0) return result;
+  const std::vector<double> reduced(coeffs_.begin() + zeros, coeffs_.end());
+  if (m == 1) {
+    result.emplace_back(-reduced[0] / reduced[1], 0.0);
+    return result;
+  }
+  if (m == 2) {  // the quadratic formula without cancellation: q = -(b + sign(b) sqrt(b^2 - 4ac)) / 2
+    const double a = reduced[2], b = reduced[1], c = reduced[0];
+    const double disc = b * b - 4.0 * a * c;
+    if (disc >= 0.0) {
+      const double q = -0.5 * (b + std::copysign(std::sqrt(disc), b));
+      result.emplace_back(q / a, 0.0);
+      result.emplace_back(c / q, 0.0);
+    } else {
+      const Complex root(-b / (2.0 * a), std::sqrt(-disc) / (2.0 * a));
+      result.push_back(root);
+      result.push_back(std::conj(root));
+    }
+    return result;
+  }
+  // The companion matrix, balanced, then Newton on the polynomial itself (eigenvalues.hpp).
   Eigen::MatrixXd companion = Eigen::MatrixXd::Zero(m, m);
   for (int i = 1; i < m; ++i) companion(i, i - 1) = 1.0;
-  for (int i = 0; i < m; ++i) companion(i, m - 1) = -coeffs_[zeros + i] / coeffs_.back();
-  Eigen::EigenSolver<Eigen::MatrixXd> solver(companion, false);
-  const Eigen::VectorXcd eig = solver.eigenvalues();
-  for (int i = 0; i < m; ++i) result.push_back(eig[i]);
+  for (int i = 0; i < m; ++i) companion(i, m - 1) = -reduced[i] / reduced[m];
+  const Polynomial deflated(reduced);
+  const std::vector<Complex> polished = polishEach(
+      balancedEigenvalues(companion), [&deflated](Complex e, double guard) { return polishRoot(deflated, e, guard); });
+  result.insert(result.end(), polished.begin(), polished.end());
   return result;
 }
 

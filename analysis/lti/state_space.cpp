@@ -6,6 +6,8 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "analysis/lti/eigenvalues.hpp"
+
 namespace vmc {
 
 using Eigen::MatrixXd;
@@ -52,10 +54,7 @@ StateSpace StateSpace::fromCommonDenominator(const std::vector<Polynomial>& nums
 }
 
 std::vector<Complex> StateSpace::poles() const {
-  if (states() == 0) return {};
-  Eigen::EigenSolver<MatrixXd> solver(A, false);
-  const Eigen::VectorXcd e = solver.eigenvalues();
-  return {e.data(), e.data() + e.size()};
+  return accurateEigenvalues(A);
 }
 
 std::vector<Complex> StateSpace::zeros() const {
@@ -65,9 +64,9 @@ std::vector<Complex> StateSpace::zeros() const {
   MatrixXd pencil_a(n + m, n + m), pencil_b = MatrixXd::Zero(n + m, n + m);
   pencil_a << A, B, C, D;
   pencil_b.topLeftCorner(n, n).setIdentity();
-  Eigen::GeneralizedEigenSolver<MatrixXd> solver(pencil_a, pencil_b, false);
-  const Eigen::VectorXcd alphas = solver.alphas();
-  const Eigen::VectorXd betas = solver.betas();
+  const GeneralizedEigenvalues pencil = generalizedEigenvalues(pencil_a, pencil_b);
+  const Eigen::VectorXcd& alphas = pencil.alphas;
+  const Eigen::VectorXd& betas = pencil.betas;
   std::vector<Complex> result;
   const double scale = std::max(1.0, pencil_a.norm());
   for (int i = 0; i < alphas.size(); ++i)
