@@ -23,12 +23,15 @@ add_compile_options(-Wall -Wextra)
 add_library(vmc_analysis
   analysis/lti/polynomial.cpp
   analysis/lti/eigenvalues.cpp
+  analysis/lti/on_axis_polynomials.cpp
+  analysis/lti/hinf_norm.cpp
   analysis/lti/transfer_function.cpp
   analysis/lti/state_space.cpp
   analysis/lti/frequency_response.cpp
   analysis/lti/time_response.cpp
   analysis/realisability/linear_vmc_system.cpp
   analysis/realisability/frequency_search.cpp
+  analysis/realisability/prepared_problem.cpp
   analysis/realisability/small_gain.cpp
   analysis/realisability/spreads.cpp
   analysis/realisability/passivity.cpp

@@ -36,20 +36,24 @@ json analysisJson(const RealisabilityReport& r, const std::map<std::string, doub
       {"small_gain",
        {{"pass", r.small_gain.pass},
         {"margin", jsonNumber(r.small_gain.margin)},
-        {"worst_w", r.small_gain.worst_w_rad_s},
-        {"t_stable", r.small_gain.t_stable}}},
+        {"worst_w", jsonNumber(r.small_gain.worst_w_rad_s)},
+        {"t_stable", r.small_gain.t_stable},
+        {"applicable", r.small_gain.applicable},
+        {"method", r.small_gain.method}}},
       {"passivity",
        {{"pass", r.passivity.pass},
         {"min_eig", r.passivity.min_eig},
-        {"min_eig_w", r.passivity.min_eig_w_rad_s},
+        {"min_eig_w", jsonNumber(r.passivity.min_eig_w_rad_s)},
         {"fail_bands", bandsJson(r.passivity.fail_bands)},
         {"stable", r.passivity.stable},
+        {"index", r.passivity_index},
+        {"margin", r.passivity_margin},
         {"w_env", jsonNumber(r.passivity.w_env_rad_s)}}},
       {"spreads",
        {{"wb", r.spreads.wb_rad_s},
-        {"d_vm", r.spreads.d_vm},
+        {"d_vm", jsonNumber(r.spreads.d_vm)},
         {"d_vm_w", r.spreads.d_vm_w_rad_s},
-        {"d_cl", r.spreads.d_cl},
+        {"d_cl", jsonNumber(r.spreads.d_cl)},
         {"d_cl_w", r.spreads.d_cl_w_rad_s}}},
       {"poles", {{"cl", jsonComplexList(r.cl_poles)}, {"cl_actual", jsonComplexList(r.cl_actual_poles)}}},
       {"zeros", {{"cl", jsonComplexList(r.cl_zeros)}, {"cl_actual", jsonComplexList(r.cl_actual_zeros)}}},
@@ -66,7 +70,7 @@ void printAnalysisTable(std::ostream& out, const RealisabilityReport& r,
   out << "\n\n";
   out << "  small-gain (7.3)   " << passFail(r.small_gain.pass) << "  margin min 1/(smax[T] smax[E]) = "
       << r.small_gain.margin << " at w = " << r.small_gain.worst_w_rad_s << " rad/s"
-      << (r.small_gain.t_stable ? "" : "  (T unstable)") << "\n";
+      << (r.small_gain.t_stable ? "" : "  (T not stable: the certificate does not apply)") << "\n";
   out << "  passivity (7.7)    " << passFail(r.passivity.pass) << "  min eig of jwCL' + (jwCL')^H = " << r.passivity.min_eig
       << " at w = " << r.passivity.min_eig_w_rad_s << " rad/s" << (r.passivity.stable ? "" : "  (CL' unstable)");
   if (std::isfinite(r.passivity.w_env_rad_s)) out << ", checked for w <= " << r.passivity.w_env_rad_s << " rad/s";

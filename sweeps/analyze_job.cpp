@@ -6,6 +6,7 @@
 
 #include "analysis/realisability/closed_loop.hpp"
 #include "analysis/realisability/passivity.hpp"
+#include "analysis/realisability/prepared_problem.hpp"
 #include "analysis/realisability/small_gain.hpp"
 #include "analysis/realisability/spreads.hpp"
 
@@ -15,12 +16,12 @@ const std::vector<std::string>& analyzeOutputNames() {
   static const std::vector<std::string> names = {"small_gain_margin", "small_gain_pass", "passivity_pass",
                                                  "passivity_min_eig", "passivity_fail_lo", "d_vm",
                                                  "d_cl",              "cl_max_re",         "stable",
-                                                 "passivity_margin"};
+                                                 "passivity_margin",  "passivity_index"};
   return names;
 }
 
 std::vector<double> evaluateAnalyzeOutputs(const ProblemConfig& config, const std::vector<std::string>& outputs) {
-  const LinearVmcProblem problem = config.build();
+  const PreparedProblem problem(config.build());  // roots and realisations once for every output
   const auto wants = [&outputs](std::initializer_list<const char*> names) {
     for (const char* n : names)
       if (std::find(outputs.begin(), outputs.end(), n) != outputs.end()) return true;
@@ -44,12 +45,10 @@ std::vector<double> evaluateAnalyzeOutputs(const ProblemConfig& config, const st
     v["d_cl"] = sp.d_cl;
   }
   if (wants({"passivity_margin"})) v["passivity_margin"] = passivityMargin(problem);
+  if (wants({"passivity_index"})) v["passivity_index"] = passivityIndex(problem);
   if (wants({"cl_max_re", "stable"})) {
-    const std::vector<Complex> poles = actualClosedLoopSystem(problem).poles();
-    double max_re = -HUGE_VAL;
-    for (const Complex& p : poles) max_re = std::max(max_re, p.real());
-    v["cl_max_re"] = max_re;
-    v["stable"] = isStable(poles) ? 1.0 : 0.0;
+    v["cl_max_re"] = maxRealPart(problem.actualPoles());
+    v["stable"] = isStable(problem.actualPoles()) ? 1.0 : 0.0;
   }
   std::vector<double> result;
   for (const std::string& name : outputs) result.push_back(v.at(name));

@@ -6,34 +6,11 @@
 #include <Eigen/Eigenvalues>
 
 #include "analysis/lti/frequency_response.hpp"
-#include "analysis/realisability/closed_loop.hpp"
+#include "analysis/realisability/prepared_problem.hpp"
 
 namespace vmc {
 
 namespace {
-void append(std::vector<Complex>& to, const std::vector<Complex>& from) { to.insert(to.end(), from.begin(), from.end()); }
-
-std::vector<Complex> virtualModelZeros(const LinearVmcProblem& p) {
-  // det(K_v + B_v s) = 0: generalised eigenvalues of (K_v, -B_v); infinite ones are dropped.
-  Eigen::GeneralizedEigenSolver<Eigen::MatrixXd> solver(p.virtual_model.stiffness, -p.virtual_model.damping, false);
-  std::vector<Complex> zeros;
-  const Eigen::VectorXcd alphas = solver.alphas();
-  const Eigen::VectorXd betas = solver.betas();
-  for (int i = 0; i < alphas.size(); ++i)
-    if (std::abs(betas[i]) > 1e-12 * std::max(1.0, std::abs(alphas[i]))) zeros.push_back(alphas[i] / betas[i]);
-  return zeros;
-}
-
-std::vector<Complex> robotPoles(const LinearVmcProblem& p) {
-  const int n = p.joints();
-  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(2 * n, 2 * n);
-  const Eigen::MatrixXd minv = p.robot.mass.inverse();
-  a.topRightCorner(n, n).setIdentity();
-  a.bottomLeftCorner(n, n) = -minv * p.robot.stiffness;
-  a.bottomRightCorner(n, n) = -minv * p.robot.damping;
-  return StateSpace{a, Eigen::MatrixXd::Zero(2 * n, 0), Eigen::MatrixXd::Zero(0, 2 * n), Eigen::MatrixXd(0, 0)}.poles();
-}
-
 double goldenSection(const FrequencyFunction& f, double w_lo, double w_hi, double sign) {
   // Minimises sign * f over [w_lo, w_hi] in log(w).
   const double ratio = (std::sqrt(5.0) - 1.0) / 2.0;
@@ -81,20 +58,7 @@ double bisectEdge(const FrequencyFunction& f, double inside, double outside, dou
 }
 }  // namespace
 
-std::vector<Complex> characteristicRoots(const LinearVmcProblem& p) {
-  std::vector<Complex> roots;
-  append(roots, actualClosedLoopSystem(p).poles());
-  append(roots, desiredClosedLoopSystem(p).poles());
-  for (const ActuatorModel& a : p.actuators) {
-    append(roots, a.G.poles());
-    append(roots, a.G.zeros());
-    append(roots, a.Z.poles());
-    append(roots, a.Z.zeros());
-  }
-  append(roots, robotPoles(p));
-  append(roots, virtualModelZeros(p));
-  return roots;
-}
+std::vector<Complex> characteristicRoots(const LinearVmcProblem& p) { return PreparedProblem(p).characteristicRoots(); }
 
 FrequencyRange defaultSearchRange(const std::vector<Complex>& roots) {
   double lo = HUGE_VAL, hi = 0.0;
@@ -113,7 +77,11 @@ std::vector<double> searchGrid(const FrequencyRange& range, const std::vector<Co
     if (w0 < 1e-12) continue;
     const double zeta = std::max(-r.real() / w0, 1e-9);
     const double width = std::min(std::abs(zeta), 0.5);
+    // A root on the imaginary axis (a marginally stable loop, zeta_v = 0) is a frequency where the
+    // response is infinite: bracket it, never evaluate on it.
+    const bool on_axis = std::abs(r.real()) <= 1e-12 * w0;
     for (int k = -8; k <= 8; ++k) {
+      if (k == 0 && on_axis) continue;
       const double w = w0 * (1.0 + k * width / 4.0);
       if (w >= range.lo_rad_s && w <= range.hi_rad_s) grid.push_back(w);
     }

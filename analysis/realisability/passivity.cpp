@@ -2,12 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include <Eigen/Eigenvalues>
 
 #include "analysis/lti/frequency_response.hpp"
+#include "analysis/lti/on_axis_polynomials.hpp"
 #include "analysis/realisability/closed_loop.hpp"
 #include "analysis/realisability/linear_vmc_system.hpp"
+#include "analysis/realisability/prepared_problem.hpp"
 #include "models/parameter_error.hpp"
 
 namespace vmc {
@@ -33,6 +36,27 @@ double normalizedHermitianMinEigenvalue(const LinearVmcProblem& p, double w) {
 
 namespace {
 
+constexpr double kRoundOff = 1e-12;  ///< normalized lambda_min above -kRoundOff counts as >= 0
+
+/// Y(jw) = jw CL'(jw) of one joint, by scalar arithmetic.
+Complex sisoAdmittance(const SisoPolynomials& poly, double w) {
+  return Complex(0.0, w) * evaluateSiso(poly, Complex(0.0, w)).CL_actual;
+}
+
+/// lambda_min(H) / (2 sigma_max(Y)) at w for any number of joints; a frequency where the loop is
+/// singular (a pole of CL' on the axis) counts as not passive.
+double normalizedAt(const PreparedProblem& pp, double w) {
+  if (pp.isSiso()) {
+    const Complex y = sisoAdmittance(pp.siso(), w);
+    return std::abs(y) > 0.0 ? y.real() / std::abs(y) : 0.0;
+  }
+  try {
+    return normalizedHermitianMinEigenvalue(pp.problem(), w);
+  } catch (const std::domain_error&) {
+    return -1.0;
+  }
+}
+
 using ComplexPolynomial = std::vector<Complex>;  // ascending powers of w
 
 /// A(jw) for a real polynomial A(s), as a polynomial in w: coefficient a_k j^k (conjugated: (-j)^k).
@@ -52,18 +76,12 @@ ComplexPolynomial multiply(const ComplexPolynomial& a, const ComplexPolynomial& 
   return c;
 }
 
-/// For one joint, CL' = Da / P with P = (M s^2 + D s + K) Da + N_G (K_v + B_v s) - N_Z (the
-/// corrected characteristic polynomial of 8.9), so Re Y(jw) = Re[jw Da(jw) conj(P(jw))] / |P(jw)|^2.
-/// Returns the numerator, a real polynomial in w whose positive roots are the only places where
-/// the SISO port can change between passive and active.
-std::vector<double> realPartNumeratorCoefficients(const LinearVmcProblem& p) {
-  const ActuatorModel& a = p.actuators[0];
-  const auto [da, ng, nz] = a.commonDenominator();
-  const Polynomial robot{p.robot.stiffness(0, 0), p.robot.damping(0, 0), p.robot.mass(0, 0)};
-  const Polynomial vm{p.virtual_model.stiffness(0, 0), p.virtual_model.damping(0, 0)};
-  const Polynomial characteristic = robot * da + ng * vm - nz;
-  const ComplexPolynomial jw_da = multiply({0.0, Complex(0.0, 1.0)}, onImaginaryAxis(da, false));
-  const ComplexPolynomial product = multiply(jw_da, onImaginaryAxis(characteristic, true));
+/// For one joint, CL' = a / P with P the corrected characteristic polynomial of 8.9 (prepared_problem.hpp),
+/// so Re Y(jw) = Re[jw a(jw) conj(P(jw))] / |P(jw)|^2. Returns the numerator, a real polynomial in
+/// w whose positive roots are the only places where the SISO port can change between passive and active.
+std::vector<double> realPartNumeratorCoefficients(const SisoPolynomials& poly) {
+  const ComplexPolynomial jw_da = multiply({0.0, Complex(0.0, 1.0)}, onImaginaryAxis(poly.actuator_den, false));
+  const ComplexPolynomial product = multiply(jw_da, onImaginaryAxis(poly.actual, true));
   // Untrimmed: the length is the nominal degree + 1, so that a leading coefficient that happens to
   // cancel to exactly 0.0 (a passivity boundary) stays a coefficient rather than lowering the degree.
   std::vector<double> real(product.size());
@@ -71,35 +89,80 @@ std::vector<double> realPartNumeratorCoefficients(const LinearVmcProblem& p) {
   return real;
 }
 
-Polynomial realPartNumerator(const LinearVmcProblem& p) { return Polynomial(realPartNumeratorCoefficients(p)); }
-
-/// The positive real roots of the numerator, sorted: candidate band edges, exact to root accuracy.
-std::vector<double> positiveRealRoots(const Polynomial& poly) {
-  std::vector<double> edges;
-  for (const Complex& r : poly.roots())
-    if (r.real() > 0.0 && std::abs(r.imag()) <= 1e-7 * std::abs(r)) edges.push_back(r.real());
-  std::sort(edges.begin(), edges.end());
-  return edges;
-}
-
-constexpr double kRoundOff = 1e-12;  ///< normalized lambda_min above -kRoundOff counts as >= 0
-
-/// SISO bands from the sign of Re Y between consecutive candidate edges (signs read pointwise,
-/// so a spurious root of a round-off-level numerator changes nothing).
-std::vector<std::pair<double, double>> exactSisoBands(const LinearVmcProblem& p) {
-  const std::vector<double> edges = positiveRealRoots(realPartNumerator(p));
+/// Bands where the sign read between consecutive candidate edges is negative (reads pointwise, so a
+/// spurious candidate changes nothing). w_probe is used when there is no edge at all.
+std::vector<std::pair<double, double>> bandsBetweenEdges(const std::vector<double>& edges, double w_probe,
+                                                         const std::function<double(double)>& normalized) {
   std::vector<double> bounds{0.0};
   bounds.insert(bounds.end(), edges.begin(), edges.end());
   bounds.push_back(HUGE_VAL);
   std::vector<std::pair<double, double>> bands;
   for (size_t i = 0; i + 1 < bounds.size(); ++i) {
     const double lo = bounds[i], hi = bounds[i + 1];
-    const double probe = (lo == 0.0) ? (std::isinf(hi) ? 1.0 : hi / 2.0) : (std::isinf(hi) ? 2.0 * lo : std::sqrt(lo * hi));
-    if (normalizedHermitianMinEigenvalue(p, probe) >= -kRoundOff) continue;
+    const double probe =
+        (lo == 0.0) ? (std::isinf(hi) ? w_probe : hi / 2.0) : (std::isinf(hi) ? 2.0 * lo : std::sqrt(lo * hi));
+    if (normalized(probe) >= -kRoundOff) continue;
     if (!bands.empty() && bands.back().second == lo) bands.back().second = hi;  // a double root inside a band
     else bands.emplace_back(lo, hi);
   }
   return bands;
+}
+
+std::vector<std::pair<double, double>> exactSisoBands(const PreparedProblem& pp) {
+  const std::vector<double> edges = positiveRealRoots(Polynomial(realPartNumeratorCoefficients(pp.siso())));
+  return bandsBetweenEdges(edges, pp.characteristicFrequency(), [&pp](double w) { return normalizedAt(pp, w); });
+}
+
+/// The imaginary-axis zeros of Phi = Y(s) + Y(-s)^T (header), w > 0, each refined by bisection on
+/// the sign of lambda_min where it changes sign there.
+std::vector<double> hamiltonianEdges(const PreparedProblem& pp) {
+  const StateSpace cl = actualClosedLoopSystem(pp.problem());
+  const int n = cl.states();
+  const Eigen::MatrixXd cy = cl.C * cl.A;  // Y = s CL' = (A, B, C A, C B) and C B = 0
+  StateSpace phi;
+  phi.A = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+  phi.A.topLeftCorner(n, n) = cl.A;
+  phi.A.bottomRightCorner(n, n) = -cl.A.transpose();
+  phi.B = Eigen::MatrixXd(2 * n, cl.inputs());
+  phi.B << cl.B, -cy.transpose();
+  phi.C = Eigen::MatrixXd(cl.outputs(), 2 * n);
+  phi.C << cy, cl.B.transpose();
+  phi.D = Eigen::MatrixXd::Zero(cl.outputs(), cl.inputs());
+  const double w_floor = 1e-9 * pp.characteristicFrequency();
+  std::vector<double> edges;
+  for (const Complex& z : phi.zeros()) {
+    const double w = std::abs(z.imag());
+    if (w > w_floor && std::abs(z.real()) <= 1e-6 * std::abs(z)) edges.push_back(w);
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end(), [](double a, double b) { return b - a <= 1e-10 * b; }),
+              edges.end());
+  const auto f = [&pp](double w) { return normalizedAt(pp, w); };
+  for (double& edge : edges) {
+    double a = edge * (1.0 - 1e-6), b = edge * (1.0 + 1e-6);
+    double fa = f(a);
+    if ((fa < 0.0) == (f(b) < 0.0)) continue;  // not a sign change of lambda_min: leave it
+    for (int it = 0; it < 60 && b - a > 1e-14 * b; ++it) {
+      const double mid = std::sqrt(a * b), fm = f(mid);
+      if ((fm < 0.0) == (fa < 0.0)) a = mid, fa = fm;
+      else b = mid;
+    }
+    edge = std::sqrt(a * b);
+  }
+  return edges;
+}
+
+std::vector<std::pair<double, double>> failBands(const PreparedProblem& pp) {
+  if (pp.isSiso()) return exactSisoBands(pp);
+  const auto normalized = [&pp](double w) { return normalizedAt(pp, w); };
+  try {
+    return bandsBetweenEdges(hamiltonianEdges(pp), pp.characteristicFrequency(), normalized);
+  } catch (const std::runtime_error&) {
+    // The pencil's QZ did not converge (Eigen's, in a build without LAPACK): the pole-seeded grid.
+    std::vector<std::pair<double, double>> bands = bandsBelow(normalized, pp.searchGrid(), -kRoundOff);
+    if (!bands.empty() && bands.back().second >= pp.searchGrid().back()) bands.back().second = HUGE_VAL;
+    return bands;
+  }
 }
 
 std::vector<std::pair<double, double>> clipTo(std::vector<std::pair<double, double>> bands, double w_max) {
@@ -107,6 +170,46 @@ std::vector<std::pair<double, double>> clipTo(std::vector<std::pair<double, doub
   for (auto [lo, hi] : bands)
     if (lo < w_max) clipped.emplace_back(lo, std::min(hi, w_max));
   return clipped;
+}
+
+/// min over 0 <= w <= w_env of 2 Re Y(jw) for one joint: 2 Re Y = 2 N(x) / |P|^2(x), x = w^2
+/// (on_axis_polynomials.hpp), so the candidates are x = 0, x_env or infinity and the stationary points.
+Extremum sisoMinEigenvalue(const PreparedProblem& pp, double w_env) {
+  const SisoPolynomials& poly = pp.siso();
+  const double w_c = pp.characteristicFrequency();
+  const Polynomial numerator =
+      realPartOfProductOnAxis(scaledArgument(Polynomial::s() * poly.actuator_den, w_c), scaledArgument(poly.actual, w_c));
+  const Polynomial denominator = squaredMagnitudeOnAxis(scaledArgument(poly.actual, w_c));
+  // The scaled polynomials are the same functions of w: Re Y(jw) = numerator(x) / denominator(x) exactly.
+  Extremum best{0.0, 2.0 * rationalAtZero(numerator, denominator)};
+  const auto consider = [&best](double w, double value) {
+    if (value < best.value) best = {w, value};
+  };
+  for (double x : stationaryPoints(numerator, denominator)) {
+    const double w = w_c * std::sqrt(x);
+    if (w <= w_env) consider(w, 2.0 * sisoAdmittance(poly, w).real());
+  }
+  if (std::isfinite(w_env)) consider(w_env, 2.0 * sisoAdmittance(poly, w_env).real());
+  else consider(HUGE_VAL, 2.0 * rationalAtInfinity(numerator, denominator));
+  return best;
+}
+
+Extremum gridMinEigenvalue(const PreparedProblem& pp, double w_env) {
+  FrequencyRange range = pp.searchRange();
+  range.hi_rad_s = std::min(range.hi_rad_s, w_env);
+  range.lo_rad_s = std::min(range.lo_rad_s, range.hi_rad_s * 1e-3);
+  const std::vector<double> grid =
+      std::isinf(w_env) ? pp.searchGrid() : searchGrid(range, pp.characteristicRoots());
+  const LinearVmcProblem& p = pp.problem();
+  return minimize(
+      [&p](double w) {
+        try {
+          return hermitianPartMinEigenvalue(p, w);
+        } catch (const std::domain_error&) {
+          return -HUGE_VAL;
+        }
+      },
+      grid);
 }
 
 /// Degree of the numerator of Re Y for this problem's structure, not its values: a leading
@@ -127,7 +230,8 @@ int structuralDegree(const LinearVmcProblem& p) {
   perturbed.virtual_model.damping *= 0.71;
   perturbed.robot.mass *= 1.13;
   perturbed.robot.damping *= 0.89;
-  return std::max(trimmedDegree(realPartNumeratorCoefficients(p)), trimmedDegree(realPartNumeratorCoefficients(perturbed)));
+  return std::max(trimmedDegree(realPartNumeratorCoefficients(SisoPolynomials(p))),
+                  trimmedDegree(realPartNumeratorCoefficients(SisoPolynomials(perturbed))));
 }
 
 /// min over [0, 1] of a real polynomial: endpoints and the real roots of its derivative inside.
@@ -138,24 +242,17 @@ double minOnUnitInterval(const Polynomial& q) {
   return m;
 }
 
-}  // namespace
-
-double passivityMargin(const LinearVmcProblem& p) {
-  if (p.joints() != 1) throw std::invalid_argument("passivity margin: defined for one joint only so far");
+double sisoFrequencyMargin(const PreparedProblem& pp) {
   // Re Y(jw) |P(jw)|^2 = N(w), even in w. With x = (w / w_c)^2, N = Q(x); the margin is the least
   // value of Q on x in [0, 1] and of its reversal y^n Q(1/y) on y in [0, 1] (i.e. x >= 1), with
   // Q's coefficients normalised and its exact factors x^k at DC removed (a port lossless at DC is
   // not a failure). Continuous in the parameters, and >= 0 exactly when Re Y >= 0 for all w: at
   // y = 0 it is Q's leading coefficient, which is what changes sign when a fail band enters from
   // w = infinity (the chapter-8 boundary).
-  const std::vector<Complex> roots = characteristicRoots(p);
-  double lo = HUGE_VAL, hi = 0.0;
-  for (const Complex& r : roots)
-    if (std::abs(r) > 1e-12) lo = std::min(lo, std::abs(r)), hi = std::max(hi, std::abs(r));
-  const double w_c = hi > 0.0 ? std::sqrt(lo * hi) : 1.0;
-  const std::vector<double> n = realPartNumeratorCoefficients(p);  // even in w: odd entries are round-off
+  const double w_c = pp.characteristicFrequency();
+  const std::vector<double> n = realPartNumeratorCoefficients(pp.siso());  // even in w: odd entries are round-off
   std::vector<double> q;
-  for (int k = 0; 2 * k <= structuralDegree(p); ++k) q.push_back(n[2 * k] * std::pow(w_c, 2.0 * k));
+  for (int k = 0; 2 * k <= structuralDegree(pp.problem()); ++k) q.push_back(n[2 * k] * std::pow(w_c, 2.0 * k));
   double scale = 0.0;
   for (double c : q) scale = std::max(scale, std::abs(c));
   if (scale == 0.0) return 0.0;  // lossless at every frequency
@@ -169,34 +266,44 @@ double passivityMargin(const LinearVmcProblem& p) {
   return std::min({minOnUnitInterval(forward), minOnUnitInterval(reversed), at_infinity});
 }
 
-PassivityResult passivityTest(const LinearVmcProblem& p, double w_env) {
-  requirePositive("wenv", w_env == HUGE_VAL ? 1.0 : w_env, "environment roll-off frequency, rad/s");
-  const std::vector<Complex> roots = characteristicRoots(p);
-  FrequencyRange range = defaultSearchRange(roots);
-  range.hi_rad_s = std::min(range.hi_rad_s, w_env);
-  range.lo_rad_s = std::min(range.lo_rad_s, range.hi_rad_s * 1e-3);
-  const std::vector<double> grid = searchGrid(range, roots);
+}  // namespace
 
+double passivityIndex(const PreparedProblem& pp) {
+  const double w_c = pp.characteristicFrequency();
+  const auto weighted = [&pp, w_c](double w) { return normalizedAt(pp, w) * (w / w_c + w_c / w); };
+  double index = minimize(weighted, pp.searchGrid()).value;
+  // The sign is the exact test's: every fail band contributes its most negative probe.
+  for (const auto& [lo, hi] : failBands(pp)) {
+    const double probe = lo == 0.0 ? (std::isinf(hi) ? w_c : hi / 2.0) : (std::isinf(hi) ? 2.0 * lo : std::sqrt(lo * hi));
+    index = std::min(index, weighted(probe));
+  }
+  return index;
+}
+
+double frequencyPassivityMargin(const PreparedProblem& pp) {
+  return pp.isSiso() ? sisoFrequencyMargin(pp) : passivityIndex(pp);
+}
+
+double passivityMargin(const PreparedProblem& pp) {
+  return std::min(frequencyPassivityMargin(pp), stabilityMargin(pp.actualPoles()));
+}
+
+double passivityMargin(const LinearVmcProblem& p) { return passivityMargin(PreparedProblem(p)); }
+
+PassivityResult passivityTest(const PreparedProblem& pp, double w_env) {
+  requirePositive("wenv", w_env == HUGE_VAL ? 1.0 : w_env, "environment roll-off frequency, rad/s");
   PassivityResult r;
   r.w_env_rad_s = w_env;
-  r.stable = isStable(actualClosedLoopSystem(p).poles());
+  r.stable = isStable(pp.actualPoles());
   r.tolerance = kRoundOff;
-  const FrequencyFunction lambda_min = [&p](double w) { return hermitianPartMinEigenvalue(p, w); };
-  const Extremum lowest = minimize(lambda_min, grid);
+  const Extremum lowest = pp.isSiso() ? sisoMinEigenvalue(pp, w_env) : gridMinEigenvalue(pp, w_env);
   r.min_eig = lowest.value;
   r.min_eig_w_rad_s = lowest.w_rad_s;
-  if (p.joints() == 1) {
-    r.fail_bands = clipTo(exactSisoBands(p), w_env);
-  } else {
-    // lambda_min(H) / (2 sigma_max(Y)) has the sign of lambda_min(H) but no units: Y rolls off by
-    // decades, where an absolute tolerance would hide a genuine loss of passivity.
-    const FrequencyFunction normalized = [&p](double w) { return normalizedHermitianMinEigenvalue(p, w); };
-    r.fail_bands = bandsBelow(normalized, grid, -kRoundOff);
-    if (!r.fail_bands.empty() && r.fail_bands.back().second >= grid.back() && w_env == HUGE_VAL)
-      r.fail_bands.back().second = HUGE_VAL;  // still active at the end of the search: open-ended
-  }
+  r.fail_bands = clipTo(failBands(pp), w_env);
   r.pass = r.stable && r.fail_bands.empty();
   return r;
 }
+
+PassivityResult passivityTest(const LinearVmcProblem& p, double w_env) { return passivityTest(PreparedProblem(p), w_env); }
 
 }  // namespace vmc

@@ -10,6 +10,17 @@
 // SISO: Re[j w CL'(j w)] >= 0  <=>  -180 deg <= phase CL'(j w) <= 0 deg  (corrected 7.8).
 // For a point mass (R = 1/(M s^2)) this is Im VM'(j w) >= 0: the realised virtual model must
 // dissipate at every frequency, the mass itself being lossless.
+//
+// Band edges, exactly, for any number of joints: the eigenvalues of H(w) can change sign only
+// where det H(w) = 0, i.e. at the imaginary-axis zeros of Phi(s) = Y(s) + Y(-s)^T. With CL' =
+// (A, B, C, 0) and C B = 0 (B drives velocities, C reads positions), Y = (A, B, C A, 0), and
+//   Phi = ( [A 0; 0 -A^T], [B; -(C A)^T], [C A, B^T], D + D^T = 0 ),
+// whose zeros are the finite generalised eigenvalues of the Rosenbrock pencil of Phi: the
+// Hamiltonian test (MATLAB isPassive, for D + D^T singular in its pencil form). One joint: the same
+// edges are the positive real roots of the numerator of Re Y(jw), a polynomial in w. Between
+// consecutive edges the sign of lambda_min(H) is read at one frequency, so a spurious candidate
+// edge changes nothing; a band that reaches w -> 0 is reported from 0, one still active as
+// w -> infinity up to +inf.
 
 #include <utility>
 #include <vector>
@@ -18,31 +29,52 @@
 
 namespace vmc {
 
+class PreparedProblem;
+
 struct PassivityResult {
   bool pass = false;
   bool stable = false;                 ///< CL' has all poles in the open left half plane
-  double min_eig = 0.0;                ///< min over the searched band of lambda_min(H(w))
+  double min_eig = 0.0;                ///< min over the band checked of lambda_min(H(w))
   double min_eig_w_rad_s = 0.0;
   double w_env_rad_s = 0.0;            ///< upper end of the band checked (+inf: all w)
   double tolerance = 0.0;              ///< passive where lambda_min(H) / (2 sigma_max(Y)) >= -tolerance
-  /// rad/s; +inf as upper end: still active as w -> infinity (SISO: exact; MIMO: active at the
-  /// end of the search range, three decades above the fastest root).
+  /// rad/s, exact edges (see above); 0 as lower end: the band reaches w -> 0; +inf as upper end:
+  /// still active as w -> infinity.
   std::vector<std::pair<double, double>> fail_bands;
 };
 
 /// w_env = +inf checks every frequency (7.7); a finite w_env checks w <= w_env (7.9).
-/// Fail bands: one joint, exactly, from the positive real roots of the numerator of Re Y(jw)
-/// (a polynomial in w); several joints, on the pole-seeded refined grid of frequency_search.hpp.
+/// min_eig: one joint exactly (a rational function of w^2, like small_gain.hpp); several joints on
+/// the pole-seeded grid of frequency_search.hpp, polished.
+PassivityResult passivityTest(const PreparedProblem& p, double w_env_rad_s);
 PassivityResult passivityTest(const LinearVmcProblem& p, double w_env_rad_s);
 
 /// lambda_min of the Hermitian part of Y(jw) = jw CL'(jw).
 double hermitianPartMinEigenvalue(const LinearVmcProblem& p, double w_rad_s);
 /// The same divided by 2 sigma_max(Y): the cosine of the phase of Y in SISO; scale-free.
 double normalizedHermitianMinEigenvalue(const LinearVmcProblem& p, double w_rad_s);
-/// A continuous passivity margin for one joint (for optimisers, whose constraints must be
-/// continuous): >= 0 exactly when Re Y(jw) >= 0 at every w, crossing 0 continuously at the
-/// boundary even where a fail band enters from w = infinity. Stability of CL' is not part of it
-/// (combine with the largest real pole). Throws std::invalid_argument for several joints.
+
+/// A continuous passivity index in frequency for any number of joints (in the spirit of MATLAB's
+/// getPassiveIndex, input sense, made scale-free and weighted so that it does not vanish at
+/// w = 0 and w -> infinity, where every Y = s CL' has H = 0):
+///   index = min_w  [lambda_min(H(w)) / (2 sigma_max(Y(jw)))] (w/w_c + w_c/w),
+/// w_c the characteristic frequency of the problem. >= 0 exactly when H(w) >= 0 at every w (its
+/// sign is taken from the exact bands above), continuous in the parameters; minimised on the
+/// pole-seeded grid with golden-section polishing. Stability is not part of it.
+double passivityIndex(const PreparedProblem& p);
+
+/// The frequency-domain margin of one joint: the least value of the normalised numerator of
+/// Re Y(jw) over the compactified frequency axis (see passivity.cpp); for several joints,
+/// passivityIndex. >= 0 exactly when Re Y(jw) >= 0 (H(w) >= 0) at every w, crossing 0
+/// continuously at the boundary even where a fail band enters from w = infinity.
+double frequencyPassivityMargin(const PreparedProblem& p);
+
+/// What an optimiser constrains (>= 0): min(frequencyPassivityMargin, stabilityMargin of the poles
+/// of CL'). The second term is -max Re(p) / max |p| (prepared_problem.hpp): positive while CL' is
+/// stable and crossing 0 continuously as a pole crosses the axis, so the margin stays continuous
+/// through the loss of stability instead of jumping. >= 0 iff the port is passive (marginal
+/// stability at 0).
+double passivityMargin(const PreparedProblem& p);
 double passivityMargin(const LinearVmcProblem& p);
 
 }  // namespace vmc

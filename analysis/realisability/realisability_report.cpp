@@ -1,19 +1,21 @@
 #include "analysis/realisability/realisability_report.hpp"
 
-#include "analysis/realisability/closed_loop.hpp"
+#include "analysis/realisability/prepared_problem.hpp"
 
 namespace vmc {
 
 RealisabilityReport analyzeRealisability(const LinearVmcProblem& p, double wb, double w_env) {
+  const PreparedProblem prepared(p);  // roots, realisations and grid once, shared by every test
   RealisabilityReport r;
-  r.small_gain = smallGainTest(p);
-  r.passivity = passivityTest(p, w_env);
-  r.spreads = performanceSpreads(p, wb);
-  const StateSpace cl = desiredClosedLoopSystem(p), cl_actual = actualClosedLoopSystem(p);
-  r.cl_poles = cl.poles();
-  r.cl_actual_poles = cl_actual.poles();
-  r.cl_zeros = cl.zeros();
-  r.cl_actual_zeros = cl_actual.zeros();
+  r.small_gain = smallGainTest(prepared);
+  r.passivity = passivityTest(prepared, w_env);
+  r.passivity_index = passivityIndex(prepared);
+  r.passivity_margin = passivityMargin(prepared);
+  r.spreads = performanceSpreads(prepared, wb);
+  r.cl_poles = prepared.desiredPoles();
+  r.cl_actual_poles = prepared.actualPoles();
+  r.cl_zeros = prepared.desiredZeros();
+  r.cl_actual_zeros = prepared.actualZeros();
   return r;
 }
 

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "analysis/lti/frequency_response.hpp"
 #include "analysis/realisability/linear_vmc_system.hpp"
+#include "analysis/realisability/prepared_problem.hpp"
 #include "models/parameter_error.hpp"
 
 namespace vmc {
@@ -26,15 +28,46 @@ double closedLoopSpread(const LinearVmcProblem& p, double w) {
   return spread(desiredClosedLoop(p, s), actualClosedLoop(p, s));
 }
 
-SpreadResult performanceSpreads(const LinearVmcProblem& p, double wb) {
+SpreadResult performanceSpreads(const PreparedProblem& pp, double wb) {
   requirePositive("wb", wb, "break frequency, rad/s");
-  const std::vector<Complex> roots = characteristicRoots(p);
-  const FrequencyRange full = defaultSearchRange(roots);
+  const FrequencyRange full = pp.searchRange();
   const FrequencyRange band{std::min(full.lo_rad_s, wb * 1e-3), wb};
-  const std::vector<double> grid = searchGrid(band, roots);
-  const Extremum vm = maximize([&p](double w) { return virtualModelSpread(p, w); }, grid);
-  const Extremum cl = maximize([&p](double w) { return closedLoopSpread(p, w); }, grid);
+  const std::vector<double> grid = searchGrid(band, pp.characteristicRoots());
+  const LinearVmcProblem& p = pp.problem();
+  Extremum vm{}, cl{};
+  if (pp.isSiso()) {  // sigma_max = sigma_min = |.|: scalar arithmetic
+    const SisoPolynomials& poly = pp.siso();
+    vm = maximize(
+        [&poly](double w) {
+          const SisoResponses r = evaluateSiso(poly, Complex(0.0, w));
+          return std::abs(std::abs(r.VM) - std::abs(r.VM_actual));
+        },
+        grid);
+    cl = maximize(
+        [&poly](double w) {
+          const SisoResponses r = evaluateSiso(poly, Complex(0.0, w));
+          return std::abs(std::abs(r.CL) - std::abs(r.CL_actual));
+        },
+        grid);
+  } else {
+    // A pole of CL on the axis (zeta_v = 0) makes the spread infinite there, not an error.
+    const auto guarded = [](double (*f)(const LinearVmcProblem&, double), const LinearVmcProblem& q, double w) {
+      try {
+        return f(q, w);
+      } catch (const std::domain_error&) {
+        return HUGE_VAL;
+      }
+    };
+    vm = maximize([&](double w) { return guarded(virtualModelSpread, p, w); }, grid);
+    cl = maximize([&](double w) { return guarded(closedLoopSpread, p, w); }, grid);
+  }
+  // A pole of CL on the axis below w_b (zeta_v = 0): |CL| is infinite there, and so is the spread
+  // (the grid never lands on it exactly and would report a large finite number instead).
+  for (const Complex& pole : pp.desiredPoles())
+    if (std::abs(pole.real()) <= 1e-12 * std::abs(pole) && std::abs(pole.imag()) <= wb) cl = {std::abs(pole.imag()), HUGE_VAL};
   return {wb, vm.value, vm.w_rad_s, cl.value, cl.w_rad_s};
 }
+
+SpreadResult performanceSpreads(const LinearVmcProblem& p, double wb) { return performanceSpreads(PreparedProblem(p), wb); }
 
 }  // namespace vmc

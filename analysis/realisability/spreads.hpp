@@ -7,14 +7,18 @@
 
 namespace vmc {
 
+class PreparedProblem;
+
 struct SpreadResult {
   double wb_rad_s = 0.0;
   double d_vm = 0.0;          ///< in the units of VM (N/m)
   double d_vm_w_rad_s = 0.0;  ///< where d_vm is attained
-  double d_cl = 0.0;          ///< in the units of CL (m/N)
+  double d_cl = 0.0;          ///< in the units of CL (m/N); +inf when CL has a pole on the axis below w_b
   double d_cl_w_rad_s = 0.0;
 };
 
+/// Searched on the pole-seeded grid below w_b with golden-section polishing (frequency_search.hpp).
+SpreadResult performanceSpreads(const PreparedProblem& p, double wb_rad_s);
 SpreadResult performanceSpreads(const LinearVmcProblem& p, double wb_rad_s);
 
 /// The pointwise spreads at one frequency.

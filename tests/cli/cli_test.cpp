@@ -61,6 +61,31 @@ TEST(AnalyzeCommand, ShippedMimoConfigRuns) {
   EXPECT_EQ(j["poles"]["cl"].size(), 4u);  // two joints, two robot states each
 }
 
+TEST(AnalyzeCommand, UndampedVirtualModelIsMarginalNotAnError) {
+  // Issue 9 case 14: zeta_v = 0 is accepted and documented; the desired loop then has poles on the
+  // imaginary axis, so the small-gain certificate does not apply, and passivity is still reported.
+  const CommandResult r = vmc("analyze --zv 0 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_FALSE(j["small_gain"]["t_stable"].get<bool>());
+  EXPECT_FALSE(j["small_gain"]["applicable"].get<bool>());
+  EXPECT_FALSE(j["small_gain"]["pass"].get<bool>());
+  EXPECT_DOUBLE_EQ(j["small_gain"]["margin"].get<double>(), 0.0);
+  EXPECT_NEAR(j["small_gain"]["worst_w"].get<double>(), 5.0, 1e-12);  // w_v
+  EXPECT_TRUE(j["passivity"]["fail_bands"].is_array());
+  EXPECT_TRUE(j["passivity"]["index"].is_number());
+  EXPECT_TRUE(j["spreads"]["d_cl"].is_null());  // |CL(j w_v)| is infinite
+}
+
+TEST(AnalyzeCommand, MimoReportsTheExactMethods) {
+  const CommandResult r = vmc(std::string("analyze --json --config ") + VMC_SOURCE_DIR + "/configs/two-joint-leg.toml");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["small_gain"]["method"].get<std::string>(), "hamiltonian");
+  EXPECT_TRUE(j["passivity"]["index"].is_number());
+  EXPECT_EQ(j["passivity"]["index"].get<double>() >= 0.0, j["passivity"]["fail_bands"].empty());
+}
+
 TEST(AnalyzeCommand, OutWritesDataAndPlots) {
   const fs::path out = scratch("out");
   const CommandResult r = vmc("analyze --out " + out.string());

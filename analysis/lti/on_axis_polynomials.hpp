@@ -1,0 +1,40 @@
+#pragma once
+// Real polynomials in s restricted to the imaginary axis, as polynomials in x = w^2.
+//
+// Write a(jw) = E_a(w^2) + j w O_a(w^2), E_a(x) = sum_k a_2k (-1)^k x^k, O_a(x) = sum_k a_(2k+1) (-1)^k x^k.
+// Then |a(jw)|^2 = E_a^2 + x O_a^2 and Re[a(jw) conj(b(jw))] = E_a E_b + x O_a O_b exactly, so a
+// squared gain |n/d|^2 or a real part Re(n/d) on the axis is a rational function of x, and its
+// extrema are among x = 0, x -> infinity and the positive real roots of one polynomial,
+// N' D - N D' (no frequency grid). Frequencies are scaled first (s = w_c sigma) so that the
+// coefficients of interest sit near x = 1, where the companion-matrix roots are best conditioned.
+
+#include <vector>
+
+#include "analysis/lti/polynomial.hpp"
+
+namespace vmc {
+
+/// a(w_c sigma) as a polynomial in sigma.
+Polynomial scaledArgument(const Polynomial& a, double w_c);
+/// |a(jw)|^2 as a polynomial in x = w^2.
+Polynomial squaredMagnitudeOnAxis(const Polynomial& a);
+/// Re[a(jw) conj(b(jw))] as a polynomial in x = w^2.
+Polynomial realPartOfProductOnAxis(const Polynomial& a, const Polynomial& b);
+
+/// value with every coefficient that is round-off against scale's (|c_k| <= 64 eps scale_k) set to 0:
+/// scale holds the sums of the absolute values of the terms that formed each coefficient.
+Polynomial withoutRoundOff(const Polynomial& value, const Polynomial& scale);
+/// |a_k| for every coefficient.
+Polynomial absoluteCoefficients(const Polynomial& a);
+
+/// The real roots of p in (0, infinity), sorted (a root counts as real when |Im| <= imag_tol |root|).
+std::vector<double> positiveRealRoots(const Polynomial& p, double imag_tol = 1e-7);
+
+/// Where n(x)/d(x) can have an interior extremum on x > 0: the positive real roots of n'd - nd'.
+std::vector<double> stationaryPoints(const Polynomial& n, const Polynomial& d);
+
+/// n/d and its limit as x -> 0+ (common factors x^k removed) and as x -> infinity.
+double rationalAtZero(const Polynomial& n, const Polynomial& d);
+double rationalAtInfinity(const Polynomial& n, const Polynomial& d);
+
+}  // namespace vmc
