@@ -47,6 +47,11 @@ int LocusCommand::run() {
   options.from = from_;
   options.to = to_;
   options.max_move_fraction = max_move_;
+  options.system_matrix = [&base, this](double value) {  // crossings solved for (p, w) directly
+    ProblemConfig c = base;
+    c.values[param_] = value;
+    return actualClosedLoopSystem(c.build()).A;
+  };
   const Locus locus = computeLocus(poles_at, options);
   const nlohmann::json json = locusJson(locus, param_, from_, to_);
   if (json_) std::cout << json.dump() << "\n";

@@ -5,6 +5,7 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "analysis/lti/eigenvalues.hpp"
 #include "models/parameter_error.hpp"
 
 namespace vmc {
@@ -80,6 +81,57 @@ double bisectSignChange(const std::function<double(double)>& g, double a, double
   return 0.5 * (a + b);
 }
 
+namespace {
+using LongComplex = std::complex<long double>;
+using LongComplexMatrix = Eigen::Matrix<LongComplex, Eigen::Dynamic, Eigen::Dynamic>;
+
+/// tr((sI - A)^-1) and tr((sI - A)^-1 dA) in long double.
+std::pair<LongComplex, LongComplex> resolventTraces(const Eigen::MatrixXd& a, const Eigen::MatrixXd& da, LongComplex s) {
+  const int n = static_cast<int>(a.rows());
+  LongComplexMatrix shifted = -a.cast<long double>().cast<LongComplex>();
+  shifted.diagonal().array() += s;
+  const LongComplexMatrix inverse = Eigen::PartialPivLU<LongComplexMatrix>(shifted).inverse();
+  LongComplex t_s = inverse.trace(), t_p = 0.0L;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) t_p += inverse(i, j) * static_cast<long double>(da(j, i));
+  return {t_s, t_p};
+}
+}  // namespace
+
+double solveCrossing(const SystemMatrixFunction& a_of, double p0, double w0, double p_lo, double p_hi) {
+  // Balance once (a diagonal similarity by powers of 2 leaves det(sI - A) unchanged).
+  const Eigen::VectorXd d = balancingScales(a_of(p0));
+  const auto balanced = [&](double p) { return Eigen::MatrixXd(d.cwiseInverse().asDiagonal() * a_of(p) * d.asDiagonal()); };
+  const bool real_crossing = std::abs(w0) <= 1e-9 * std::max(1.0, std::abs(p0));
+  long double p = p0, w = real_crossing ? 0.0L : std::abs(w0);
+  const double width = p_hi - p_lo;
+  for (int it = 0; it < 30; ++it) {
+    const double h = 1e-5 * std::max(std::abs(static_cast<double>(p)), 1e-3 * width);
+    const Eigen::MatrixXd a = balanced(static_cast<double>(p));
+    const Eigen::MatrixXd da = (balanced(static_cast<double>(p) + h) - balanced(static_cast<double>(p) - h)) / (2.0 * h);
+    const auto [t_s, t_p_raw] = resolventTraces(a, da, LongComplex(0.0L, w));
+    const LongComplex t_p = -t_p_raw;  // d log det / dp
+    if (!std::isfinite(std::abs(t_s)) || !std::isfinite(std::abs(t_p))) break;
+    // t_p dp + j t_s dw = -1 (Newton on log det = 0 - log det at the root, i.e. det -> 0).
+    long double dp, dw = 0.0L;
+    if (real_crossing) {
+      if (t_p.real() == 0.0L) break;
+      dp = -1.0L / t_p.real();
+    } else {
+      const long double a11 = t_p.real(), a12 = -t_s.imag(), a21 = t_p.imag(), a22 = t_s.real();
+      const long double det = a11 * a22 - a12 * a21;
+      if (det == 0.0L) break;
+      dp = (-1.0L * a22) / det;
+      dw = (a21 * 1.0L) / det;
+    }
+    p += dp;
+    w += dw;
+    if (!(p > p_lo - width && p < p_hi + width)) return p0;
+    if (std::abs(dp) <= 2e-16L * std::abs(p) && std::abs(dw) <= 2e-16L * std::max(std::abs(w), 1.0L)) break;
+  }
+  return (p >= p_lo - 1e-9 * width && p <= p_hi + 1e-9 * width) ? static_cast<double>(p) : p0;
+}
+
 Locus computeLocus(const PoleFunction& poles_at, const LocusOptions& o) {
   if (!std::isfinite(o.from) || !std::isfinite(o.to) || !(o.to > o.from))
     throw ParameterError("to", o.to, "the locus range needs from < to (from = " + std::to_string(o.from) + ")");
@@ -121,8 +173,15 @@ Locus computeLocus(const PoleFunction& poles_at, const LocusOptions& o) {
       locus.break_points.push_back(0.5 * (a + b));
       record(0.5 * (a + b), matchPoles(current, poles_at(0.5 * (a + b))));
     }
-    if ((maxRealPart(current) < 0.0) != (maxRealPart(next) < 0.0))
-      locus.rhp_crossings.push_back(bisectSignChange(max_re, p, p_next));
+    if ((maxRealPart(current) < 0.0) != (maxRealPart(next) < 0.0)) {
+      double crossing = bisectSignChange(max_re, p, p_next);
+      if (o.system_matrix) {
+        const std::vector<Complex> at = poles_at(crossing);
+        const Complex lead = *std::max_element(at.begin(), at.end(), [](Complex a, Complex b) { return a.real() < b.real(); });
+        crossing = solveCrossing(o.system_matrix, crossing, lead.imag(), std::min(p, p_next), std::max(p, p_next));
+      }
+      locus.rhp_crossings.push_back(crossing);
+    }
     record(p_next, next);
     current = std::move(next);
     u = u_next;

@@ -8,18 +8,28 @@
 // speed is unbounded. Poles are matched between steps by minimum total squared distance
 // (optimal assignment for up to 9 poles, greedy beyond). Break points, where a pair of real
 // poles meets and leaves the real axis, are located by bisection and included as points.
-// Right-half-plane crossings are brackets of a sign change of max Re(pole), refined by bisection
-// to a relative width of 1e-12.
+// Right-half-plane crossings are brackets of a sign change of max Re(pole), bisected; when the
+// closed-loop matrix A(p) is given (LocusOptions::system_matrix) each crossing is then solved for
+// directly: the pair (p, w) with det(jw I - A(p)) = 0, by Newton's method on
+//   log det(sI - A(p)):  d/ds = tr((sI - A)^-1),  d/dp = -tr((sI - A)^-1 dA/dp)
+// (dA/dp by a central difference, exact for the affine dependence most parameters have), in
+// long double on the balanced matrix. The root does not depend on the bracket it started from, so
+// the crossing is the same whatever the locus range (a bisection on max Re(pole) inherits the
+// eigenvalue solver's error, up to 1e-7 relative before the poles were polished).
 
 #include <functional>
 #include <string>
 #include <vector>
+
+#include <Eigen/Dense>
 
 #include "analysis/lti/polynomial.hpp"
 
 namespace vmc {
 
 using PoleFunction = std::function<std::vector<Complex>(double parameter)>;
+/// The state matrix whose eigenvalues are the poles, as a function of the parameter.
+using SystemMatrixFunction = std::function<Eigen::MatrixXd(double parameter)>;
 
 struct LocusOptions {
   double from = 1.0, to = 60.0;
@@ -27,6 +37,7 @@ struct LocusOptions {
   double pole_scale = 1e-3;   ///< absolute floor for the movement scale (rad/s)
   double min_step_fraction = 1e-9;
   int max_points = 20000;
+  SystemMatrixFunction system_matrix;  ///< optional: solve each crossing for (p, w) directly (above)
 };
 
 struct LocusPoint {
@@ -48,5 +59,9 @@ std::vector<Complex> matchPoles(const std::vector<Complex>& current, std::vector
 
 /// The parameter in [a, b] where g changes sign (g(a), g(b) of opposite signs), to rel 1e-12.
 double bisectSignChange(const std::function<double(double)>& g, double a, double b);
+
+/// Newton on (p, w) from (p0, w0) for det(jw I - A(p)) = 0 (w0 = 0: a real pole crossing at s = 0,
+/// solved in p alone). Returns p0 when Newton does not converge inside [p_lo, p_hi].
+double solveCrossing(const SystemMatrixFunction& a_of, double p0, double w0, double p_lo, double p_hi);
 
 }  // namespace vmc

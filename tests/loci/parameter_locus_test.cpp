@@ -1,10 +1,13 @@
 // Parameter loci: crossings known in closed form (Routh-Hurwitz), break points, continuity.
 
+#include <tuple>
+
 #include <gtest/gtest.h>
 
 #include "analysis/loci/parameter_locus.hpp"
 #include "analysis/realisability/closed_loop.hpp"
 #include "models/linear/chapter8.hpp"
+#include "tests/lti/multiprecision.hpp"
 
 namespace vmc {
 namespace {
@@ -71,6 +74,85 @@ TEST(ParameterLocus, ChapterEightCrossingMatchesRouthHurwitz) {
       o);
   ASSERT_EQ(locus.rhp_crossings.size(), 1u);
   EXPECT_NEAR(locus.rhp_crossings[0], reference, 1e-6 * reference);
+}
+
+/// The companion matrix of s^3 + 2 s^2 + s + K.
+Eigen::MatrixXd cubicCompanion(double k) {
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(3, 3);
+  a(1, 0) = a(2, 1) = 1.0;
+  a(0, 2) = -k, a(1, 2) = -1.0, a(2, 2) = -2.0;
+  return a;
+}
+
+TEST(ParameterLocus, CrossingSolvedDirectlyToTwelveDigits) {
+  // Newton on (K, w) with det(jw I - A(K)) = 0: K = 2, w = 1 exactly.
+  LocusOptions o;
+  o.from = 0.1;
+  o.to = 10.0;
+  o.system_matrix = cubicCompanion;
+  const Locus locus = computeLocus([](double k) { return Polynomial{k, 1.0, 2.0, 1.0}.roots(); }, o);
+  ASSERT_EQ(locus.rhp_crossings.size(), 1u);
+  EXPECT_NEAR(locus.rhp_crossings[0], 2.0, 2e-12 * 2.0);
+}
+
+/// The chapter-8 problem with one parameter set, as the CLI's locus builds it.
+Eigen::MatrixXd chapterEightMatrix(Chapter8Parameters c, double Chapter8Parameters::*field, double value) {
+  c.*field = value;
+  return actualClosedLoopSystem(chapter8Problem(c)).A;
+}
+
+/// 50-digit Routh-Hurwitz reference for the crossing in one parameter.
+double exactCrossing(Chapter8Parameters c, double Chapter8Parameters::*field, double lo, double hi) {
+  using testing::Mp;
+  const auto h = [&c, field](const Mp& v) {
+    // The quartic with the multiprecision value of the moving parameter (zv or wv).
+    const Mp m(c.mr), zn(c.zn), wn(c.wn), ks(c.ks);
+    Mp zv(c.zv), wv(c.wv);
+    (field == &Chapter8Parameters::zv ? zv : wv) = v;
+    const Mp kv = m * wv * wv, bv = 2 * zv * wv * m, a = 2 * zn * wn, w2 = wn * wn;
+    return testing::hurwitzDeterminant({w2 * kv, a * kv + w2 * bv, m * w2 + a * bv + ks, a * m, m});
+  };
+  return static_cast<double>(testing::bisect(h, Mp(lo), Mp(hi)));
+}
+
+Locus chapterEightLocus(const Chapter8Parameters& c, double Chapter8Parameters::*field, double from, double to) {
+  LocusOptions o;
+  o.from = from;
+  o.to = to;
+  o.system_matrix = [c, field](double v) { return chapterEightMatrix(c, field, v); };
+  return computeLocus(
+      [c, field](double v) {
+        Chapter8Parameters d = c;
+        d.*field = v;
+        return actualClosedLoopSystem(chapter8Problem(d)).poles();
+      },
+      o);
+}
+
+TEST(ParameterLocus, ChapterEightCrossingToTwelveDigitsAgainstMultiprecisionRouthHurwitz) {
+  const double reference = exactCrossing({}, &Chapter8Parameters::wv, 30.0, 50.0);
+  EXPECT_NEAR(reference, 39.7589, 1e-4);  // the README's figure
+  const Locus locus = chapterEightLocus({}, &Chapter8Parameters::wv, 1.0, 60.0);
+  ASSERT_EQ(locus.rhp_crossings.size(), 1u);
+  EXPECT_NEAR(locus.rhp_crossings[0], reference, 1e-12 * reference);
+}
+
+TEST(ParameterLocus, IssueExampleCrossingIsTheSameWhateverTheRange) {
+  // vmc locus --param zv --ks 150 --wn 80 --zn 0.3 --mr 12 --wv 35: exact 0.0381096815..., where a
+  // bisection on the unpolished poles gave 0.0381096867 and a different value for another range.
+  Chapter8Parameters c;
+  c.ks = 150, c.wn = 80, c.zn = 0.3, c.mr = 12, c.wv = 35;
+  const double first = exactCrossing(c, &Chapter8Parameters::zv, 0.01, 0.1);
+  const double second = exactCrossing(c, &Chapter8Parameters::zv, 0.5, 1.0);  // the other crossing, near 0.699
+  EXPECT_NEAR(first, 0.0381096815, 1e-10);
+  for (const auto& [from, to, count] : {std::tuple{0.01, 1.5, 2u}, std::tuple{0.001, 3.0, 2u}, std::tuple{0.02, 0.05, 1u}}) {
+    const Locus locus = chapterEightLocus(c, &Chapter8Parameters::zv, from, to);
+    ASSERT_EQ(locus.rhp_crossings.size(), count) << from << ".." << to;
+    EXPECT_NEAR(locus.rhp_crossings[0], first, 1e-12 * first) << from << ".." << to;
+    if (count == 2) {
+      EXPECT_NEAR(locus.rhp_crossings[1], second, 1e-12 * second) << from << ".." << to;
+    }
+  }
 }
 
 TEST(ParameterLocus, RejectsAnEmptyRange) {
