@@ -1,5 +1,7 @@
 #include "analysis/lti/frequency_response.hpp"
 
+#include "analysis/lti/on_axis_polynomials.hpp"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -17,7 +19,11 @@ std::vector<double> logspace(double w_lo, double w_hi, int n) {
   if (!(w_lo > 0.0) || !(w_hi > w_lo) || n < 2) throw std::invalid_argument("logspace: need 0 < w_lo < w_hi and n >= 2");
   std::vector<double> w(n);
   const double a = std::log10(w_lo), b = std::log10(w_hi);
-  for (int i = 0; i < n; ++i) w[i] = std::pow(10.0, a + (b - a) * i / (n - 1));
+  // A constant ratio from w_lo, recomputed exactly every 64 points: the product's round-off
+  // (64 eps) is far below any grid spacing, and a transcendental call per point is not.
+  const double ln10 = std::log(10.0), step = ln10 * (b - a) / (n - 1);
+  const double ratio = std::exp(step);
+  for (int i = 0; i < n; ++i) w[i] = (i % 64 == 0) ? std::exp(ln10 * a + step * i) : w[i - 1] * ratio;
   w.front() = w_lo;
   w.back() = w_hi;
   return w;
@@ -84,9 +90,14 @@ std::vector<Eigen::MatrixXcd> frequencyResponse(const StateSpace& sys, const std
 }
 
 std::vector<Complex> frequencyResponse(const TransferFunction& tf, const std::vector<double>& w) {
-  std::vector<Complex> out;
-  out.reserve(w.size());
-  for (double wi : w) out.push_back(tf.atFrequency(wi));
+  const AxisPolynomial num(tf.num()), den(tf.den());
+  std::vector<Complex> out(w.size());
+  for (size_t i = 0; i < w.size(); ++i) {
+    const Complex n = num.at(w[i]), d = den.at(w[i]);
+    const double d2 = std::norm(d);
+    // n conj(d) / |d|^2 avoids the library's scaled complex division, unless |d|^2 would overflow.
+    out[i] = (d2 > 0.0 && d2 < 1e300) ? n * std::conj(d) / d2 : n / d;
+  }
   return out;
 }
 

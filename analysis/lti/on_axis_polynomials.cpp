@@ -14,6 +14,10 @@ Polynomial axisPart(const Polynomial& a, bool odd) {
 }
 }  // namespace
 
+AxisPolynomial::AxisPolynomial(const Polynomial& a) {
+  for (int k = 0; k <= a.degree(); ++k) (k % 2 == 0 ? even : odd).push_back(((k / 2) % 2 == 0 ? 1.0 : -1.0) * a[k]);
+}
+
 Polynomial scaledArgument(const Polynomial& a, double w_c) {
   std::vector<double> c(a.coefficients());
   double power = 1.0;

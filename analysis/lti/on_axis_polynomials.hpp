@@ -14,6 +14,23 @@
 
 namespace vmc {
 
+/// a(jw) evaluated in real arithmetic: a(jw) = E(w^2) + j w O(w^2), Horner on half the degree each.
+struct AxisPolynomial {
+  std::vector<double> even, odd;  ///< E and O, ascending in x = w^2
+  AxisPolynomial() = default;
+  explicit AxisPolynomial(const Polynomial& a);
+  Complex at(double w_rad_s) const { return {horner(even, w_rad_s * w_rad_s), w_rad_s * horner(odd, w_rad_s * w_rad_s)}; }
+  /// |a(jw)|^2 = E^2 + w^2 O^2.
+  double squaredMagnitude(double w_rad_s) const { return std::norm(at(w_rad_s)); }
+
+ private:
+  static double horner(const std::vector<double>& c, double x) {
+    double acc = 0.0;
+    for (size_t k = c.size(); k-- > 0;) acc = acc * x + c[k];
+    return acc;
+  }
+};
+
 /// a(w_c sigma) as a polynomial in sigma.
 Polynomial scaledArgument(const Polynomial& a, double w_c);
 /// |a(jw)|^2 as a polynomial in x = w^2.

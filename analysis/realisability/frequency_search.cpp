@@ -31,9 +31,9 @@ double goldenSection(const FrequencyFunction& f, double w_lo, double w_hi, doubl
   return std::exp(fc < fd ? c : d);
 }
 
-Extremum extremum(const FrequencyFunction& f, const std::vector<double>& grid, double sign) {
-  std::vector<double> values(grid.size());
-  for (size_t i = 0; i < grid.size(); ++i) values[i] = sign * f(grid[i]);
+Extremum extremumOfSamples(const FrequencyFunction& f, const std::vector<double>& grid, std::vector<double> values,
+                           double sign) {
+  for (double& v : values) v *= sign;
   size_t best = 0;
   for (size_t i = 1; i < grid.size(); ++i)
     if (values[i] < values[best]) best = i;
@@ -46,6 +46,12 @@ Extremum extremum(const FrequencyFunction& f, const std::vector<double>& grid, d
   }
   result.value *= sign;
   return result;
+}
+
+Extremum extremum(const FrequencyFunction& f, const std::vector<double>& grid, double sign) {
+  std::vector<double> values(grid.size());
+  for (size_t i = 0; i < grid.size(); ++i) values[i] = f(grid[i]);
+  return extremumOfSamples(f, grid, std::move(values), sign);
 }
 
 double bisectEdge(const FrequencyFunction& f, double inside, double outside, double threshold) {
@@ -72,6 +78,7 @@ FrequencyRange defaultSearchRange(const std::vector<Complex>& roots) {
 
 std::vector<double> searchGrid(const FrequencyRange& range, const std::vector<Complex>& roots, int base_points) {
   std::vector<double> grid = logspace(range.lo_rad_s, range.hi_rad_s, base_points);
+  grid.reserve(grid.size() + 17 * roots.size());
   for (const Complex& r : roots) {
     const double w0 = std::abs(r);
     if (w0 < 1e-12) continue;
@@ -86,7 +93,9 @@ std::vector<double> searchGrid(const FrequencyRange& range, const std::vector<Co
       if (w >= range.lo_rad_s && w <= range.hi_rad_s) grid.push_back(w);
     }
   }
-  std::sort(grid.begin(), grid.end());
+  // The log grid is sorted already: sort the root-seeded tail and merge.
+  std::sort(grid.begin() + base_points, grid.end());
+  std::inplace_merge(grid.begin(), grid.begin() + base_points, grid.end());
   grid.erase(std::unique(grid.begin(), grid.end(), [](double a, double b) { return std::abs(a - b) <= 1e-15 * b; }),
              grid.end());
   return grid;
@@ -94,6 +103,10 @@ std::vector<double> searchGrid(const FrequencyRange& range, const std::vector<Co
 
 Extremum minimize(const FrequencyFunction& f, const std::vector<double>& grid) { return extremum(f, grid, 1.0); }
 Extremum maximize(const FrequencyFunction& f, const std::vector<double>& grid) { return extremum(f, grid, -1.0); }
+
+Extremum maximizeSampled(const FrequencyFunction& f, const std::vector<double>& grid, std::vector<double> values) {
+  return extremumOfSamples(f, grid, std::move(values), -1.0);
+}
 
 std::vector<std::pair<double, double>> bandsBelow(const FrequencyFunction& f, const std::vector<double>& grid,
                                                   double threshold) {

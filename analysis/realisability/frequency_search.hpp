@@ -41,6 +41,9 @@ struct Extremum {
 Extremum minimize(const FrequencyFunction& f, const std::vector<double>& grid);
 /// The global maximum, likewise.
 Extremum maximize(const FrequencyFunction& f, const std::vector<double>& grid);
+/// The same from values already sampled on the grid (values[i] = f(grid[i])), e.g. when one pass
+/// over the grid feeds several searches.
+Extremum maximizeSampled(const FrequencyFunction& f, const std::vector<double>& grid, std::vector<double> values);
 
 /// The frequency intervals inside the grid's span where f < threshold, edges bisected.
 std::vector<std::pair<double, double>> bandsBelow(const FrequencyFunction& f, const std::vector<double>& grid,

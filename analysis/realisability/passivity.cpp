@@ -39,16 +39,13 @@ namespace {
 constexpr double kRoundOff = 1e-12;  ///< normalized lambda_min above -kRoundOff counts as >= 0
 
 /// Y(jw) = jw CL'(jw) of one joint, by scalar arithmetic.
-Complex sisoAdmittance(const SisoPolynomials& poly, double w) {
-  return Complex(0.0, w) * evaluateSiso(poly, Complex(0.0, w)).CL_actual;
-}
+Complex sisoAdmittance(const SisoPolynomials& poly, double w) { return sisoPortAdmittance(poly, w); }
 
 /// lambda_min(H) / (2 sigma_max(Y)) at w for any number of joints; a frequency where the loop is
 /// singular (a pole of CL' on the axis) counts as not passive.
 double normalizedAt(const PreparedProblem& pp, double w) {
   if (pp.isSiso()) {
-    const Complex y = sisoAdmittance(pp.siso(), w);
-    return std::abs(y) > 0.0 ? y.real() / std::abs(y) : 0.0;
+    return sisoNormalizedHermitianPart(pp.siso(), w);
   }
   try {
     return normalizedHermitianMinEigenvalue(pp.problem(), w);
@@ -217,7 +214,7 @@ Extremum gridMinEigenvalue(const PreparedProblem& pp, double w_env) {
 /// would jump there), while one that vanishes for every parameter value (real parts that cancel
 /// identically) must go. The larger trimmed degree at these values and at perturbed ones
 /// separates the two.
-int structuralDegree(const LinearVmcProblem& p) {
+int structuralDegree(const SisoPolynomials& poly, const LinearVmcProblem& p) {
   const auto trimmedDegree = [](const std::vector<double>& c) {
     double scale = 0.0;
     for (double x : c) scale = std::max(scale, std::abs(x));
@@ -225,13 +222,12 @@ int structuralDegree(const LinearVmcProblem& p) {
     while (d > 0 && std::abs(c[d]) <= 1e-12 * scale) --d;
     return d;
   };
-  LinearVmcProblem perturbed = p;
-  perturbed.virtual_model.stiffness *= 1.37;
-  perturbed.virtual_model.damping *= 0.71;
-  perturbed.robot.mass *= 1.13;
-  perturbed.robot.damping *= 0.89;
-  return std::max(trimmedDegree(realPartNumeratorCoefficients(SisoPolynomials(p))),
-                  trimmedDegree(realPartNumeratorCoefficients(SisoPolynomials(perturbed))));
+  // The same actuator; robot and virtual model perturbed (the characteristic polynomial r a + g v - z).
+  SisoPolynomials perturbed = poly;
+  perturbed.robot = Polynomial{p.robot.stiffness(0, 0), 0.89 * p.robot.damping(0, 0), 1.13 * p.robot.mass(0, 0)};
+  perturbed.vm = Polynomial{1.37 * p.virtual_model.stiffness(0, 0), 0.71 * p.virtual_model.damping(0, 0)};
+  perturbed.actual = perturbed.robot * poly.actuator_den + poly.g_num * perturbed.vm - poly.z_num;
+  return std::max(trimmedDegree(realPartNumeratorCoefficients(poly)), trimmedDegree(realPartNumeratorCoefficients(perturbed)));
 }
 
 /// min over [0, 1] of a real polynomial: endpoints and the real roots of its derivative inside.
@@ -252,7 +248,8 @@ double sisoFrequencyMargin(const PreparedProblem& pp) {
   const double w_c = pp.characteristicFrequency();
   const std::vector<double> n = realPartNumeratorCoefficients(pp.siso());  // even in w: odd entries are round-off
   std::vector<double> q;
-  for (int k = 0; 2 * k <= structuralDegree(pp.problem()); ++k) q.push_back(n[2 * k] * std::pow(w_c, 2.0 * k));
+  const int degree = structuralDegree(pp.siso(), pp.problem());
+  for (int k = 0; 2 * k <= degree; ++k) q.push_back(n[2 * k] * std::pow(w_c, 2.0 * k));
   double scale = 0.0;
   for (double c : q) scale = std::max(scale, std::abs(c));
   if (scale == 0.0) return 0.0;  // lossless at every frequency

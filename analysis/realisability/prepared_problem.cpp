@@ -52,6 +52,31 @@ SisoPolynomials::SisoPolynomials(const LinearVmcProblem& p) {
   desired = robot + vm;
   actual = robot * actuator_den + g_num * vm - z_num;
   error_num = defect_num * vm + z_num;
+  axis_den = AxisPolynomial(actuator_den);
+  axis_g = AxisPolynomial(g_num);
+  axis_z = AxisPolynomial(z_num);
+  axis_vm = AxisPolynomial(vm);
+  axis_desired = AxisPolynomial(desired);
+  axis_actual = AxisPolynomial(actual);
+  axis_vm_actual_num = AxisPolynomial(g_num * vm - z_num);
+  admittance_real_num = realPartOfProductOnAxis(Polynomial::s() * actuator_den, actual);
+}
+
+SisoMagnitudes sisoMagnitudes(const SisoPolynomials& poly, double w) {
+  const double a2 = poly.axis_den.squaredMagnitude(w);
+  return {std::sqrt(poly.axis_vm.squaredMagnitude(w)), std::sqrt(poly.axis_vm_actual_num.squaredMagnitude(w) / a2),
+          1.0 / std::sqrt(poly.axis_desired.squaredMagnitude(w)), std::sqrt(a2 / poly.axis_actual.squaredMagnitude(w))};
+}
+
+double sisoNormalizedHermitianPart(const SisoPolynomials& poly, double w) {
+  // Re Y = N(w^2) / |P|^2 and |Y| = w |a| / |P|, so Re Y / |Y| = N / (w |a| |P|).
+  const double size = w * std::sqrt(poly.axis_den.squaredMagnitude(w) * poly.axis_actual.squaredMagnitude(w));
+  return size > 0.0 ? poly.admittance_real_num(w * w) / size : 0.0;
+}
+
+Complex sisoPortAdmittance(const SisoPolynomials& poly, double w) {
+  const Complex num = Complex(0.0, w) * poly.axis_den.at(w), den = poly.axis_actual.at(w);
+  return num * std::conj(den) / std::norm(den);
 }
 
 SisoResponses evaluateSiso(const SisoPolynomials& poly, Complex s) {
@@ -88,8 +113,13 @@ PreparedProblem::PreparedProblem(const LinearVmcProblem& p) : problem_(p) {
   append(roots_, actual_poles_);
   append(roots_, desired_poles_);
   for (const ActuatorModel& a : problem_.actuators) appendActuatorRoots(roots_, a);
-  append(roots_, robotPoles(problem_));
-  append(roots_, virtualModelZeros(problem_));
+  if (siso_) {  // the same roots without matrices
+    append(roots_, siso_->robot.roots());
+    append(roots_, siso_->vm.roots());
+  } else {
+    append(roots_, robotPoles(problem_));
+    append(roots_, virtualModelZeros(problem_));
+  }
   range_ = defaultSearchRange(roots_);
   grid_ = vmc::searchGrid(range_, roots_);
   double lo = HUGE_VAL, hi = 0.0;

@@ -19,6 +19,7 @@
 #include <optional>
 #include <vector>
 
+#include "analysis/lti/on_axis_polynomials.hpp"
 #include "analysis/lti/state_space.hpp"
 #include "analysis/realisability/frequency_search.hpp"
 #include "models/linear/linear_vmc_problem.hpp"
@@ -36,8 +37,23 @@ struct SisoPolynomials {
   Polynomial actual;        ///< r a + g v - z, characteristic polynomial of CL'
   Polynomial error_num;     ///< (a - g) v + z
 
+  /// The same on the imaginary axis in real arithmetic (on_axis_polynomials.hpp), for the grids.
+  AxisPolynomial axis_den, axis_g, axis_z, axis_vm, axis_desired, axis_actual;
+  AxisPolynomial axis_vm_actual_num;   ///< g v - z: VM' = (g v - z) / a
+  Polynomial admittance_real_num;      ///< Re[jw a(jw) conj(P(jw))] in x = w^2: Re Y = this / |P|^2
+
   explicit SisoPolynomials(const LinearVmcProblem& p);
 };
+
+/// |VM|, |VM'|, |CL| and |CL'| at s = jw, in real arithmetic (the spreads' integrands).
+struct SisoMagnitudes {
+  double vm, vm_actual, cl, cl_actual;
+};
+SisoMagnitudes sisoMagnitudes(const SisoPolynomials& poly, double w_rad_s);
+/// Y(jw) = jw CL'(jw) = jw a / (r a + g v - z), in real arithmetic.
+Complex sisoPortAdmittance(const SisoPolynomials& poly, double w_rad_s);
+/// Re Y / |Y| at jw (the cosine of the phase of Y; lambda_min(H) / (2 sigma_max(Y)) for one joint).
+double sisoNormalizedHermitianPart(const SisoPolynomials& poly, double w_rad_s);
 
 /// Every SISO response at one complex frequency s.
 struct SisoResponses {

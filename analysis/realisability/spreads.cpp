@@ -37,18 +37,22 @@ SpreadResult performanceSpreads(const PreparedProblem& pp, double wb) {
   Extremum vm{}, cl{};
   if (pp.isSiso()) {  // sigma_max = sigma_min = |.|: scalar arithmetic
     const SisoPolynomials& poly = pp.siso();
-    vm = maximize(
-        [&poly](double w) {
-          const SisoResponses r = evaluateSiso(poly, Complex(0.0, w));
-          return std::abs(std::abs(r.VM) - std::abs(r.VM_actual));
-        },
-        grid);
-    cl = maximize(
-        [&poly](double w) {
-          const SisoResponses r = evaluateSiso(poly, Complex(0.0, w));
-          return std::abs(std::abs(r.CL) - std::abs(r.CL_actual));
-        },
-        grid);
+    const auto vm_spread = [&poly](double w) {
+      const SisoMagnitudes m = sisoMagnitudes(poly, w);
+      return std::abs(m.vm - m.vm_actual);
+    };
+    const auto cl_spread = [&poly](double w) {
+      const SisoMagnitudes m = sisoMagnitudes(poly, w);
+      return std::abs(m.cl - m.cl_actual);
+    };
+    std::vector<double> vm_values(grid.size()), cl_values(grid.size());  // one pass feeds both searches
+    for (size_t i = 0; i < grid.size(); ++i) {
+      const SisoMagnitudes m = sisoMagnitudes(poly, grid[i]);
+      vm_values[i] = std::abs(m.vm - m.vm_actual);
+      cl_values[i] = std::abs(m.cl - m.cl_actual);
+    }
+    vm = maximizeSampled(vm_spread, grid, std::move(vm_values));
+    cl = maximizeSampled(cl_spread, grid, std::move(cl_values));
   } else {
     // A pole of CL on the axis (zeta_v = 0) makes the spread infinite there, not an error.
     const auto guarded = [](double (*f)(const LinearVmcProblem&, double), const LinearVmcProblem& q, double w) {
