@@ -12,23 +12,25 @@ namespace {
 
 using namespace vmc;
 
+StateSpace chapterEightAt(double wv) {
+  Chapter8Parameters c;
+  c.wv = wv;
+  return actualClosedLoopSystem(chapter8Problem(c));
+}
+
+/// solve_crossings: each crossing solved for (w_v, w) by Newton, as `vmc locus` does.
 void LocusChapterEight(benchmark::State& state) {
   LocusOptions o;
+  if (state.range(0) == 1) o.system_matrix = [](double wv) { return chapterEightAt(wv).A; };
   size_t points = 0;
   for (auto _ : state) {
-    const Locus locus = computeLocus(
-        [](double wv) {
-          Chapter8Parameters c;
-          c.wv = wv;
-          return actualClosedLoopSystem(chapter8Problem(c)).poles();
-        },
-        o);
+    const Locus locus = computeLocus([](double wv) { return chapterEightAt(wv).poles(); }, o);
     points = locus.parameters.size();
     benchmark::DoNotOptimize(locus.rhp_crossings);
   }
   state.counters["points"] = static_cast<double>(points);
 }
-BENCHMARK(LocusChapterEight)->Unit(benchmark::kMillisecond);
+BENCHMARK(LocusChapterEight)->ArgName("solve_crossings")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void LocusMimoTwelveJoints(benchmark::State& state) {
   // 12 decoupled chapter-8 axes with spread bandwidths: 48 poles, the greedy matcher's regime.

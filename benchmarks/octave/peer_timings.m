@@ -48,7 +48,7 @@ da = [1, 2 * zn * wn, wn^2]; ng = [2 * zn * wn, wn^2]; nz = [-ks, 0, 0];
 actual = conv([mr, 0, 0], da) + [0, 0, conv(ng, [bv, kv])] - [0, 0, nz];
 cl = tf(da, actual);
 w = logspace(-2, 4, 10000);
-freqresp(cl, w(1:100));
+h = freqresp(cl, w(1:100));
 tic; for k = 1:20, h = freqresp(cl, w); end; printf('siso_freqresp %.6g\n', toc / 20 * 1e6);
 
 % --- 12x12 MIMO, 24 states: freqresp and sigma (all singular values) on the same grid.
@@ -56,7 +56,7 @@ fid = fopen(mimo_file, 'r');
 A = read_matrix(fid); B = read_matrix(fid); C = read_matrix(fid); D = read_matrix(fid);
 fclose(fid);
 sys = ss(A, B, C, D);
-freqresp(sys, w(1:100));
+h = freqresp(sys, w(1:100));
 tic; for k = 1:3, h = freqresp(sys, w); end; printf('mimo_freqresp %.6g\n', toc / 3 * 1e6);
-sigma(sys, w(1:100));
+sv = sigma(sys, w(1:100));  % with an output: no plot
 tic; for k = 1:3, sv = sigma(sys, w); end; printf('mimo_sigma %.6g\n', toc / 3 * 1e6);

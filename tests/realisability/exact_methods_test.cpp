@@ -96,12 +96,7 @@ TEST(ExactSmallGain, MimoDecoupledAxesEqualTheWorstAxis) {
   // never below the worst single axis and never above the product of the two axes' norms.
   Chapter8Parameters slow, fast;
   fast.wv = 20.0;
-  const LinearVmcProblem a = chapter8Problem(slow), b = chapter8Problem(fast);
-  LinearVmcProblem p;
-  p.robot = {10.0 * Eigen::MatrixXd::Identity(2, 2), Eigen::MatrixXd::Zero(2, 2), Eigen::MatrixXd::Zero(2, 2)};
-  p.virtual_model.stiffness = Eigen::Vector2d(a.virtual_model.stiffness(0, 0), b.virtual_model.stiffness(0, 0)).asDiagonal();
-  p.virtual_model.damping = Eigen::Vector2d(a.virtual_model.damping(0, 0), b.virtual_model.damping(0, 0)).asDiagonal();
-  p.actuators = {a.actuators[0], b.actuators[0]};
+  const LinearVmcProblem p = testing::decoupledChapterEightAxes(slow, fast), b = chapter8Problem(fast);
   const SmallGainResult r = smallGainTest(p);
   const Extremum grid = gridPeak(p, 20000);
   EXPECT_NEAR(1.0 / r.margin, grid.value, 1e-7 * grid.value);

@@ -6,6 +6,7 @@
 #include "analysis/loci/parameter_locus.hpp"
 #include "analysis/realisability/passivity.hpp"
 #include "models/linear/chapter8.hpp"
+#include "tests/realisability/test_problems.hpp"
 
 namespace vmc {
 namespace {
@@ -92,12 +93,8 @@ TEST(Passivity, MimoPassiveAndNonPassive) {
   // port fails exactly where the second axis does.
   Chapter8Parameters slow, fast;
   fast.wv = 31.0;
-  const LinearVmcProblem a = chapter8Problem(slow), b = chapter8Problem(fast);
-  LinearVmcProblem p;
-  p.robot = {10.0 * Eigen::MatrixXd::Identity(2, 2), Eigen::MatrixXd::Zero(2, 2), Eigen::MatrixXd::Zero(2, 2)};
-  p.virtual_model.stiffness = Eigen::Vector2d(a.virtual_model.stiffness(0, 0), b.virtual_model.stiffness(0, 0)).asDiagonal();
-  p.virtual_model.damping = Eigen::Vector2d(a.virtual_model.damping(0, 0), b.virtual_model.damping(0, 0)).asDiagonal();
-  p.actuators = {a.actuators[0], b.actuators[0]};
+  const LinearVmcProblem a = chapter8Problem(slow);
+  LinearVmcProblem p = testing::decoupledChapterEightAxes(slow, fast);
   const PassivityResult r = passivityTest(p, HUGE_VAL);
   ASSERT_EQ(r.fail_bands.size(), 1u);
   EXPECT_NEAR(r.fail_bands[0].first, passivityEdge(fast), 1e-8 * passivityEdge(fast));

@@ -26,4 +26,15 @@ inline LinearVmcProblem randomMimoProblem(int n, unsigned seed) {
   return p;
 }
 
+/// Two decoupled chapter-8 axes (the same 10 kg point mass), each with its own virtual model and SEA.
+inline LinearVmcProblem decoupledChapterEightAxes(const Chapter8Parameters& first, const Chapter8Parameters& second) {
+  const LinearVmcProblem a = chapter8Problem(first), b = chapter8Problem(second);
+  LinearVmcProblem p;
+  p.robot = {10.0 * Eigen::MatrixXd::Identity(2, 2), Eigen::MatrixXd::Zero(2, 2), Eigen::MatrixXd::Zero(2, 2)};
+  p.virtual_model.stiffness = Eigen::Vector2d(a.virtual_model.stiffness(0, 0), b.virtual_model.stiffness(0, 0)).asDiagonal();
+  p.virtual_model.damping = Eigen::Vector2d(a.virtual_model.damping(0, 0), b.virtual_model.damping(0, 0)).asDiagonal();
+  p.actuators = {a.actuators[0], b.actuators[0]};
+  return p;
+}
+
 }  // namespace vmc::testing
