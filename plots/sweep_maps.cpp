@@ -14,7 +14,8 @@ namespace {
 
 double boundaryLevel(const std::string& output) {
   if (output == "small_gain_margin") return 1.0;
-  if (output == "passivity_min_eig" || output == "passivity_margin" || output == "cl_max_re") return 0.0;
+  if (output == "passivity_min_eig" || output == "passivity_margin" || output == "passivity_index" || output == "cl_max_re")
+    return 0.0;
   if (output == "steps") return 7.5;  // section 9.3's success: at least 8 steps
   return 0.5;  // 0/1 flags
 }

@@ -267,7 +267,7 @@ double sisoFrequencyMargin(const PreparedProblem& pp) {
 
 double passivityIndex(const PreparedProblem& pp) {
   const double w_c = pp.characteristicFrequency();
-  const auto weighted = [&pp, w_c](double w) { return normalizedAt(pp, w) * (w / w_c + w_c / w); };
+  const auto weighted = [&pp, w_c](double w) { return normalizedAt(pp, w) * std::pow(w / w_c + w_c / w, 3); };
   double index = minimize(weighted, pp.searchGrid()).value;
   // The sign is the exact test's: every fail band contributes its most negative probe.
   for (const auto& [lo, hi] : failBands(pp)) {

@@ -57,10 +57,14 @@ double normalizedHermitianMinEigenvalue(const LinearVmcProblem& p, double w_rad_
 /// A continuous passivity index in frequency for any number of joints (in the spirit of MATLAB's
 /// getPassiveIndex, input sense, made scale-free and weighted so that it does not vanish at
 /// w = 0 and w -> infinity, where every Y = s CL' has H = 0):
-///   index = min_w  [lambda_min(H(w)) / (2 sigma_max(Y(jw)))] (w/w_c + w_c/w),
-/// w_c the characteristic frequency of the problem. >= 0 exactly when H(w) >= 0 at every w (its
-/// sign is taken from the exact bands above), continuous in the parameters; minimised on the
-/// pole-seeded grid with golden-section polishing. Stability is not part of it.
+///   index = min_w  [lambda_min(H(w)) / (2 sigma_max(Y(jw)))] (w/w_c + w_c/w)^3,
+/// w_c the characteristic frequency of the problem. The cube undoes the roll-off of the
+/// normalised Hermitian part up to w^-3 (the chapter-8 point mass on an SEA rolls off as w^-3 at
+/// high frequency and as w at DC), so the index is O(1) inside the passive region instead of
+/// vanishing there; an end that rolls off more slowly only grows in magnitude, keeping its sign.
+/// >= 0 exactly when H(w) >= 0 at every w (its sign is taken from the exact bands above),
+/// continuous in the parameters; minimised on the pole-seeded grid with golden-section
+/// polishing. Stability is not part of it.
 double passivityIndex(const PreparedProblem& p);
 
 /// The frequency-domain margin of one joint: the least value of the normalised numerator of

@@ -213,19 +213,28 @@ TEST(PassivityMarginThroughInstability, ChapterEightIsContinuousAcrossTheStabili
 }
 
 TEST(PassivityIndex, ContinuousAndOfTheTestsSignForSeveralJoints) {
+  // Steps of 1 % in the virtual stiffness through the loss of passivity: the index changes sign
+  // with the exact test, and no step jumps (each change within 10x the median change).
   const LinearVmcProblem base = testing::randomMimoProblem(2, 21);
-  double previous = NAN;
+  std::vector<double> values;
+  bool passive_seen = false, active_seen = false;
   for (double scale = 0.5; scale <= 3.0; scale *= 1.01) {
     LinearVmcProblem p = base;
     p.virtual_model.stiffness *= scale;
     const PreparedProblem pp(p);
     const double index = passivityIndex(pp);
-    EXPECT_EQ(index >= 0.0, passivityTest(pp, HUGE_VAL).fail_bands.empty()) << "scale " << scale;
-    if (!std::isnan(previous)) {
-      EXPECT_LT(std::abs(index - previous), 0.05) << "scale " << scale;
-    }
-    previous = index;
+    const bool passive = passivityTest(pp, HUGE_VAL).fail_bands.empty();
+    EXPECT_EQ(index >= 0.0, passive) << "scale " << scale;
+    (passive ? passive_seen : active_seen) = true;
+    values.push_back(index);
   }
+  EXPECT_TRUE(passive_seen && active_seen);
+  std::vector<double> steps;
+  for (size_t i = 1; i < values.size(); ++i) steps.push_back(std::abs(values[i] - values[i - 1]));
+  std::vector<double> sorted = steps;
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  const double median = sorted[sorted.size() / 2];
+  for (size_t i = 0; i < steps.size(); ++i) EXPECT_LE(steps[i], 10.0 * median + 1e-12) << "step " << i;
 }
 
 }  // namespace
