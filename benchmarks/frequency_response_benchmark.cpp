@@ -88,7 +88,7 @@ const std::map<std::string, double>& octavePeer() {
       for (const Eigen::MatrixXd* m : {&mimo24().A, &mimo24().B, &mimo24().C, &mimo24().D})
         f << m->rows() << " " << m->cols() << "\n" << *m << "\n";
     }
-    const std::string command = "octave --no-gui --quiet " VMC_SOURCE_DIR "/benchmarks/octave/peer_timings.m " +
+    const std::string command = "OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 octave --no-gui --quiet " VMC_SOURCE_DIR "/benchmarks/octave/peer_timings.m " +
                                 file.string() + " 2>/dev/null";
     if (FILE* pipe = popen(command.c_str(), "r")) {
       char name[64];

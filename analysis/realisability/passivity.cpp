@@ -265,12 +265,17 @@ double sisoFrequencyMargin(const PreparedProblem& pp) {
 
 }  // namespace
 
-double passivityIndex(const PreparedProblem& pp) {
+double passivityIndex(const PreparedProblem& pp) { return passivityIndex(pp, failBands(pp)); }
+
+double passivityIndex(const PreparedProblem& pp, const std::vector<std::pair<double, double>>& fail_bands) {
   const double w_c = pp.characteristicFrequency();
-  const auto weighted = [&pp, w_c](double w) { return normalizedAt(pp, w) * std::pow(w / w_c + w_c / w, 3); };
+  const auto weighted = [&pp, w_c](double w) {
+    const double weight = w / w_c + w_c / w;
+    return normalizedAt(pp, w) * weight * weight * weight;
+  };
   double index = minimize(weighted, pp.searchGrid()).value;
   // The sign is the exact test's: every fail band contributes its most negative probe.
-  for (const auto& [lo, hi] : failBands(pp)) {
+  for (const auto& [lo, hi] : fail_bands) {
     const double probe = lo == 0.0 ? (std::isinf(hi) ? w_c : hi / 2.0) : (std::isinf(hi) ? 2.0 * lo : std::sqrt(lo * hi));
     index = std::min(index, weighted(probe));
   }

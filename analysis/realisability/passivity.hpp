@@ -66,6 +66,8 @@ double normalizedHermitianMinEigenvalue(const LinearVmcProblem& p, double w_rad_
 /// continuous in the parameters; minimised on the pole-seeded grid with golden-section
 /// polishing. Stability is not part of it.
 double passivityIndex(const PreparedProblem& p);
+/// The same with the fail bands over all w already known (passivityTest with w_env = +inf).
+double passivityIndex(const PreparedProblem& p, const std::vector<std::pair<double, double>>& fail_bands);
 
 /// The frequency-domain margin of one joint: the least value of the normalised numerator of
 /// Re Y(jw) over the compactified frequency axis (see passivity.cpp); for several joints,

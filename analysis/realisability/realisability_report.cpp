@@ -1,5 +1,7 @@
 #include "analysis/realisability/realisability_report.hpp"
 
+#include <cmath>
+
 #include "analysis/realisability/prepared_problem.hpp"
 
 namespace vmc {
@@ -9,7 +11,8 @@ RealisabilityReport analyzeRealisability(const LinearVmcProblem& p, double wb, d
   RealisabilityReport r;
   r.small_gain = smallGainTest(prepared);
   r.passivity = passivityTest(prepared, w_env);
-  r.passivity_index = passivityIndex(prepared);
+  // The index needs the bands over all frequencies: the test's own when it checked all of them.
+  r.passivity_index = std::isinf(w_env) ? passivityIndex(prepared, r.passivity.fail_bands) : passivityIndex(prepared);
   r.passivity_margin = passivityMargin(prepared);
   r.spreads = performanceSpreads(prepared, wb);
   r.cl_poles = prepared.desiredPoles();

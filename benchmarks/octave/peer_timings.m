@@ -1,6 +1,7 @@
 % Peer timings for benchmarks/frequency_response_benchmark.cpp (run by it when octave is installed):
-% the same work done the way an Octave user would, hand-vectorised, timed with tic/toc after a
-% warm-up. Prints "name microseconds" lines.
+% the same work done the way an Octave user would, hand-vectorised, timed by cputime (CPU seconds
+% of the process, like the C++ rows' thread CPU time; the benchmark runs Octave with one BLAS
+% thread) after a warm-up. Prints "name microseconds" lines.
 %   octave --no-gui --quiet peer_timings.m MIMO_FILE
 % MIMO_FILE holds A (24x24), B (24x12), C (12x24), D (12x12) as written by the benchmark (ASCII, one
 % matrix after the other, rows of numbers, with a header line "rows cols" before each).
@@ -19,7 +20,7 @@ function t_us = chapter8(points)
   ks = 10; wn = 30; zn = 0.7071; mr = 10; zv = 0.7071; wb = 10;
   w = logspace(-2, 4, 600); s = 1i * w;
   da = [1, 2 * zn * wn, wn^2]; ng = [2 * zn * wn, wn^2]; nz = [-ks, 0, 0];
-  tic;
+  t0 = cputime();
   for wv = points
     kv = mr * wv^2; bv = 2 * zv * wv * mr;
     vm = [bv, kv]; robot = [mr, 0, 0];
@@ -34,7 +35,7 @@ function t_us = chapter8(points)
     d_vm = max(abs(abs(V(band)) - abs(Va(band)))); d_cl = max(abs(abs(CL(band)) - abs(CLa(band))));
     p_cl = roots(desired); p_act = roots(actual); z_act = roots(da);
   end
-  t_us = toc / numel(points) * 1e6;
+  t_us = (cputime() - t0) / numel(points) * 1e6;
 end
 
 points = linspace(1, 60, 200);
@@ -49,7 +50,7 @@ actual = conv([mr, 0, 0], da) + [0, 0, conv(ng, [bv, kv])] - [0, 0, nz];
 cl = tf(da, actual);
 w = logspace(-2, 4, 10000);
 h = freqresp(cl, w(1:100));
-tic; for k = 1:20, h = freqresp(cl, w); end; printf('siso_freqresp %.6g\n', toc / 20 * 1e6);
+t0 = cputime(); for k = 1:20, h = freqresp(cl, w); end; printf('siso_freqresp %.6g\n', (cputime() - t0) / 20 * 1e6);
 
 % --- 12x12 MIMO, 24 states: freqresp and sigma (all singular values) on the same grid.
 fid = fopen(mimo_file, 'r');
@@ -57,6 +58,6 @@ A = read_matrix(fid); B = read_matrix(fid); C = read_matrix(fid); D = read_matri
 fclose(fid);
 sys = ss(A, B, C, D);
 h = freqresp(sys, w(1:100));
-tic; for k = 1:3, h = freqresp(sys, w); end; printf('mimo_freqresp %.6g\n', toc / 3 * 1e6);
+t0 = cputime(); for k = 1:3, h = freqresp(sys, w); end; printf('mimo_freqresp %.6g\n', (cputime() - t0) / 3 * 1e6);
 sv = sigma(sys, w(1:100));  % with an output: no plot
-tic; for k = 1:3, sv = sigma(sys, w); end; printf('mimo_sigma %.6g\n', toc / 3 * 1e6);
+t0 = cputime(); for k = 1:3, sv = sigma(sys, w); end; printf('mimo_sigma %.6g\n', (cputime() - t0) / 3 * 1e6);
