@@ -29,7 +29,8 @@ const std::map<std::string, QuantityLabel>& labels() {
       {"passivity_pass", {"passive", "", "1: CL′ stable and its port admittance passive (7.7)"}},
       {"passivity_min_eig", {"λ_min(Y + Yᴴ)", "m/(N s)", "smallest eigenvalue of the Hermitian part of Y = s CL′"}},
       {"passivity_fail_lo", {"lowest frequency where passivity fails", "rad/s", "lower edge of the first fail band"}},
-      {"passivity_margin", {"passivity margin", "", "≥ 0 exactly when passive in frequency (one joint)"}},
+      {"passivity_margin", {"passivity margin", "", "≥ 0 exactly when CL′ is passive; continuous through the loss of stability"}},
+      {"passivity_index", {"passivity index", "", "≥ 0 exactly when the port admittance is passive in frequency (any number of joints)"}},
       {"d_vm", {"spread δ_VM", "N/m", "largest |VM′ − VM| below ω_b"}},
       {"d_cl", {"spread δ_CL", "m/N", "largest |CL′ − CL| below ω_b"}},
       {"cl_max_re", {"largest Re(pole of CL′)", "rad/s", "< 0: CL′ stable"}},
@@ -69,7 +70,7 @@ std::string axisLabel(const std::string& name) { return axisLabel(quantityLabel(
 
 std::optional<PassLevel> passLevel(const std::string& output) {
   if (output == "small_gain_margin") return PassLevel{1.0, true};
-  if (output == "passivity_min_eig" || output == "passivity_margin") return PassLevel{0.0, true};
+  if (output == "passivity_min_eig" || output == "passivity_margin" || output == "passivity_index") return PassLevel{0.0, true};
   if (output == "cl_max_re") return PassLevel{0.0, false};
   if (output == "steps") return PassLevel{7.5, true};  // section 9.3's success: at least 8 steps
   if (output == "fell") return PassLevel{0.5, false};

@@ -16,6 +16,8 @@ packages=(
   libsundials-dev               # CVODE and ARKODE: the simulations' integrators
   libmujoco-dev                 # rigid-body dynamics behind the simulations (MJCF models)
   chromium                      # vmc report --pdf, and the test that opens the HTML report headless
+  liblapacke-dev libopenblas-dev  # zgesdd for singular values, faster than Eigen's JacobiSVD (README)
+  libboost-dev                  # Boost.Multiprecision: 50-digit references in the analysis tests
 )
 
 missing=()

@@ -6,34 +6,11 @@
 #include <Eigen/Eigenvalues>
 
 #include "analysis/lti/frequency_response.hpp"
-#include "analysis/realisability/closed_loop.hpp"
+#include "analysis/realisability/prepared_problem.hpp"
 
 namespace vmc {
 
 namespace {
-void append(std::vector<Complex>& to, const std::vector<Complex>& from) { to.insert(to.end(), from.begin(), from.end()); }
-
-std::vector<Complex> virtualModelZeros(const LinearVmcProblem& p) {
-  // det(K_v + B_v s) = 0: generalised eigenvalues of (K_v, -B_v); infinite ones are dropped.
-  Eigen::GeneralizedEigenSolver<Eigen::MatrixXd> solver(p.virtual_model.stiffness, -p.virtual_model.damping, false);
-  std::vector<Complex> zeros;
-  const Eigen::VectorXcd alphas = solver.alphas();
-  const Eigen::VectorXd betas = solver.betas();
-  for (int i = 0; i < alphas.size(); ++i)
-    if (std::abs(betas[i]) > 1e-12 * std::max(1.0, std::abs(alphas[i]))) zeros.push_back(alphas[i] / betas[i]);
-  return zeros;
-}
-
-std::vector<Complex> robotPoles(const LinearVmcProblem& p) {
-  const int n = p.joints();
-  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(2 * n, 2 * n);
-  const Eigen::MatrixXd minv = p.robot.mass.inverse();
-  a.topRightCorner(n, n).setIdentity();
-  a.bottomLeftCorner(n, n) = -minv * p.robot.stiffness;
-  a.bottomRightCorner(n, n) = -minv * p.robot.damping;
-  return StateSpace{a, Eigen::MatrixXd::Zero(2 * n, 0), Eigen::MatrixXd::Zero(0, 2 * n), Eigen::MatrixXd(0, 0)}.poles();
-}
-
 double goldenSection(const FrequencyFunction& f, double w_lo, double w_hi, double sign) {
   // Minimises sign * f over [w_lo, w_hi] in log(w).
   const double ratio = (std::sqrt(5.0) - 1.0) / 2.0;
@@ -54,9 +31,9 @@ double goldenSection(const FrequencyFunction& f, double w_lo, double w_hi, doubl
   return std::exp(fc < fd ? c : d);
 }
 
-Extremum extremum(const FrequencyFunction& f, const std::vector<double>& grid, double sign) {
-  std::vector<double> values(grid.size());
-  for (size_t i = 0; i < grid.size(); ++i) values[i] = sign * f(grid[i]);
+Extremum extremumOfSamples(const FrequencyFunction& f, const std::vector<double>& grid, std::vector<double> values,
+                           double sign) {
+  for (double& v : values) v *= sign;
   size_t best = 0;
   for (size_t i = 1; i < grid.size(); ++i)
     if (values[i] < values[best]) best = i;
@@ -71,6 +48,12 @@ Extremum extremum(const FrequencyFunction& f, const std::vector<double>& grid, d
   return result;
 }
 
+Extremum extremum(const FrequencyFunction& f, const std::vector<double>& grid, double sign) {
+  std::vector<double> values(grid.size());
+  for (size_t i = 0; i < grid.size(); ++i) values[i] = f(grid[i]);
+  return extremumOfSamples(f, grid, std::move(values), sign);
+}
+
 double bisectEdge(const FrequencyFunction& f, double inside, double outside, double threshold) {
   // f(inside) < threshold <= f(outside); shrink in log(w) to 1e-12 relative.
   for (int it = 0; it < 200 && std::abs(outside - inside) > 1e-12 * std::abs(inside); ++it) {
@@ -81,20 +64,7 @@ double bisectEdge(const FrequencyFunction& f, double inside, double outside, dou
 }
 }  // namespace
 
-std::vector<Complex> characteristicRoots(const LinearVmcProblem& p) {
-  std::vector<Complex> roots;
-  append(roots, actualClosedLoopSystem(p).poles());
-  append(roots, desiredClosedLoopSystem(p).poles());
-  for (const ActuatorModel& a : p.actuators) {
-    append(roots, a.G.poles());
-    append(roots, a.G.zeros());
-    append(roots, a.Z.poles());
-    append(roots, a.Z.zeros());
-  }
-  append(roots, robotPoles(p));
-  append(roots, virtualModelZeros(p));
-  return roots;
-}
+std::vector<Complex> characteristicRoots(const LinearVmcProblem& p) { return PreparedProblem(p).characteristicRoots(); }
 
 FrequencyRange defaultSearchRange(const std::vector<Complex>& roots) {
   double lo = HUGE_VAL, hi = 0.0;
@@ -108,17 +78,24 @@ FrequencyRange defaultSearchRange(const std::vector<Complex>& roots) {
 
 std::vector<double> searchGrid(const FrequencyRange& range, const std::vector<Complex>& roots, int base_points) {
   std::vector<double> grid = logspace(range.lo_rad_s, range.hi_rad_s, base_points);
+  grid.reserve(grid.size() + 17 * roots.size());
   for (const Complex& r : roots) {
     const double w0 = std::abs(r);
     if (w0 < 1e-12) continue;
     const double zeta = std::max(-r.real() / w0, 1e-9);
     const double width = std::min(std::abs(zeta), 0.5);
+    // A root on the imaginary axis (a marginally stable loop, zeta_v = 0) is a frequency where the
+    // response is infinite: bracket it, never evaluate on it.
+    const bool on_axis = std::abs(r.real()) <= 1e-12 * w0;
     for (int k = -8; k <= 8; ++k) {
+      if (k == 0 && on_axis) continue;
       const double w = w0 * (1.0 + k * width / 4.0);
       if (w >= range.lo_rad_s && w <= range.hi_rad_s) grid.push_back(w);
     }
   }
-  std::sort(grid.begin(), grid.end());
+  // The log grid is sorted already: sort the root-seeded tail and merge.
+  std::sort(grid.begin() + base_points, grid.end());
+  std::inplace_merge(grid.begin(), grid.begin() + base_points, grid.end());
   grid.erase(std::unique(grid.begin(), grid.end(), [](double a, double b) { return std::abs(a - b) <= 1e-15 * b; }),
              grid.end());
   return grid;
@@ -126,6 +103,10 @@ std::vector<double> searchGrid(const FrequencyRange& range, const std::vector<Co
 
 Extremum minimize(const FrequencyFunction& f, const std::vector<double>& grid) { return extremum(f, grid, 1.0); }
 Extremum maximize(const FrequencyFunction& f, const std::vector<double>& grid) { return extremum(f, grid, -1.0); }
+
+Extremum maximizeSampled(const FrequencyFunction& f, const std::vector<double>& grid, std::vector<double> values) {
+  return extremumOfSamples(f, grid, std::move(values), -1.0);
+}
 
 std::vector<std::pair<double, double>> bandsBelow(const FrequencyFunction& f, const std::vector<double>& grid,
                                                   double threshold) {

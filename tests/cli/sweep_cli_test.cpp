@@ -93,7 +93,13 @@ TEST(SweepCommand, KilledSweepResumesToTheSameFile) {
 TEST(SweepCommand, MpiRanksTakeChunksDynamicallyAndTheFileIsTheSame) {
   const std::string mpirun = VMC_MPIRUN;
   ASSERT_FALSE(mpirun.empty()) << "mpirun not found at configure time (install openmpi-bin)";
-  const std::string spec = kSpecs + "sweep-ks-wv.toml";
+  // Simulation points (tens of ms each), so the run is still going when it is interrupted: an
+  // analyze sweep of the same size finishes within the polling interval.
+  const fs::path spec_file = scratch("dynamic_spec.toml");
+  std::ofstream(spec_file) << "job = \"sim\"\noutputs = [\"x_dev_max\", \"pass\"]\n[sim]\nscenario = \"knee-bends\"\n"
+                              "t_end = 0.25\n[[parameter]]\nname = \"k_z\"\ngrid = \"linear\"\nfrom = 1000.0\nto = 2000.0\n"
+                              "count = 12\n[[parameter]]\nname = \"k_x\"\ngrid = \"linear\"\nfrom = 300.0\nto = 500.0\ncount = 10\n";
+  const std::string spec = spec_file.string();
   const fs::path reference = scratch("dynamic_reference.csv"), ranks = scratch("dynamic_ranks.csv");
   ASSERT_EQ(shell(std::string(VMC_BINARY) + " sweep " + spec + " -j 2 --out " + reference.string()), 0);
   // Interrupt a 2-rank run part-way; its journals say which rank computed which point.
@@ -107,7 +113,7 @@ TEST(SweepCommand, MpiRanksTakeChunksDynamicallyAndTheFileIsTheSame) {
           spec.c_str(), "-j", "1", "--out", ranks.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
-  for (int i = 0; i < 4000 && journalLines(ranks) < 400; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  for (int i = 0; i < 4000 && journalLines(ranks) < 40; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
   kill(pid, SIGTERM);  // mpirun forwards it to both ranks
   int status = 0;
   waitpid(pid, &status, 0);
