@@ -8,6 +8,13 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
+# CMAKE_BUILD_TYPE=Sanitize (scripts/sanitize.sh, CI): AddressSanitizer + UndefinedBehaviorSanitizer
+# at -O1 without debug info (fast to build, still fast to run), asserts on, every UB report fatal.
+set(VMC_SANITIZE_FLAGS "-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined")
+set(CMAKE_CXX_FLAGS_SANITIZE "-O1 ${VMC_SANITIZE_FLAGS}" CACHE STRING "C++ flags of the Sanitize build type")
+set(CMAKE_EXE_LINKER_FLAGS_SANITIZE "-fsanitize=address,undefined" CACHE STRING "")
+set(CMAKE_SHARED_LINKER_FLAGS_SANITIZE "-fsanitize=address,undefined" CACHE STRING "")
+
 option(VMC_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(VMC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 
@@ -37,10 +44,18 @@ add_library(vmc_analysis
   models/actuators/actuator.cpp
   models/linear/linear_vmc_problem.cpp
   models/linear/chapter8.cpp
-  models/linear/problem_config.cpp
 )
 target_include_directories(vmc_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(vmc_analysis PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus)
+target_link_libraries(vmc_analysis PUBLIC Eigen3::Eigen)
+
+# Configuration: strict TOML reading and the problem description's files, turned into the plain
+# model structs (so models/ stays free of file formats).
+add_library(vmc_config
+  config/toml_reader.cpp
+  config/problem_config.cpp
+)
+target_include_directories(vmc_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vmc_config PUBLIC vmc_analysis tomlplusplus::tomlplusplus)
 
 # The virtual model language (thesis chapters 2-3, 5, 6.1) and the mechanisms written in it.
 file(GLOB VMC_MECHANISM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/models/mechanisms/*.cpp)
@@ -68,7 +83,7 @@ add_library(vmc_sweeps
 target_include_directories(vmc_sweeps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 find_package(NLopt REQUIRED)
-target_link_libraries(vmc_sweeps PUBLIC vmc_analysis vmc_simulation tomlplusplus::tomlplusplus CLI11::CLI11 Threads::Threads NLopt::nlopt)
+target_link_libraries(vmc_sweeps PUBLIC vmc_analysis vmc_config vmc_simulation tomlplusplus::tomlplusplus CLI11::CLI11 Threads::Threads NLopt::nlopt)
 if(MPI_CXX_FOUND)
   target_link_libraries(vmc_sweeps PUBLIC MPI::MPI_CXX)
   target_compile_definitions(vmc_sweeps PRIVATE VMC_WITH_MPI)

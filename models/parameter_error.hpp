@@ -15,6 +15,9 @@ class ParameterError : public std::invalid_argument {
       : std::invalid_argument(format(field, value, rule)), field_(field) {}
   ParameterError(const std::string& field, const std::string& message)
       : std::invalid_argument(field + ": " + message), field_(field) {}
+  /// The value as the user wrote it (a flag's text, an integer too large for a double's 6 digits).
+  ParameterError(const std::string& field, const std::string& value_text, const std::string& rule)
+      : std::invalid_argument(field + " = " + value_text + " is invalid: " + rule), field_(field) {}
   const std::string& field() const { return field_; }
 
  private:

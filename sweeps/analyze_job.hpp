@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "models/linear/problem_config.hpp"
+#include "config/problem_config.hpp"
 
 namespace vmc {
 

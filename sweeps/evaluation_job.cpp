@@ -5,8 +5,8 @@
 #include <map>
 #include <sstream>
 
-#include "models/linear/problem_config.hpp"
-#include "models/linear/toml_file.hpp"
+#include "config/problem_config.hpp"
+#include "config/toml_reader.hpp"
 #include "models/parameter_error.hpp"
 #include "simulation/scenarios/scenario_runner.hpp"
 #include "sweeps/analyze_job.hpp"
@@ -78,64 +78,42 @@ class SimulationJob : public EvaluationJob {
   std::vector<std::string> metrics_;
 };
 
-std::string stringKey(const toml::table& t, const std::string& key, const std::string& where, const std::string& fallback) {
-  const toml::node* n = t.get(key);
-  if (!n) return fallback;
-  const std::optional<std::string> s = n->value<std::string>();
-  if (!s) throw ParameterError(where + "." + key, "must be a string");
-  return *s;
-}
-
-ScenarioRunOptions simOptions(const toml::table& sim, const std::string& path) {
+ScenarioRunOptions simOptions(const toml::table& sim) {
+  const TomlTableReader t(sim, "[sim] ");
+  t.allowOnly({"scenario", "engine", "actuator", "control", "t_end"});
   ScenarioRunOptions o;
-  for (const auto& [raw, node] : sim) {
-    static const std::vector<std::string> known = {"scenario", "engine", "actuator", "control", "t_end"};
-    if (std::find(known.begin(), known.end(), std::string(raw.str())) == known.end())
-      throw ParameterError("sim." + std::string(raw.str()), "unknown key in [sim] of " + path + " (scenario, engine, actuator, control, t_end)");
-  }
-  const std::string engine = stringKey(sim, "engine", "sim", "cvode");
-  if (engine != "cvode" && engine != "mujoco") throw ParameterError("sim.engine", "must be cvode or mujoco, got '" + engine + "'");
-  o.engine = engine == "mujoco" ? SimulationEngine::kMujoco : SimulationEngine::kCvode;
-  o.actuator = stringKey(sim, "actuator", "sim", "");
-  if (!o.actuator.empty()) parseActuatorKind("sim.actuator", o.actuator);
-  const std::string control = stringKey(sim, "control", "sim", "sampled");
-  if (control != "sampled" && control != "continuous")
-    throw ParameterError("sim.control", "must be sampled or continuous, got '" + control + "'");
-  o.control = control == "continuous" ? ControlMode::kContinuous : ControlMode::kSampled;
-  if (sim.get("t_end")) {
-    o.t_end_s = tomlNumber(sim, "t_end", "sim");
-    requireNonNegative("sim.t_end", o.t_end_s, "s");
-  }
+  o.engine = t.optionalString("engine", {"cvode", "mujoco"}).value_or("cvode") == "mujoco" ? SimulationEngine::kMujoco
+                                                                                          : SimulationEngine::kCvode;
+  o.actuator = t.optionalString("actuator", {"", "ideal", "sea", "bandlimited"}).value_or("");
+  if (!o.actuator.empty()) parseActuatorKind(t.field("actuator"), o.actuator);
+  o.control = t.optionalString("control", {"sampled", "continuous"}).value_or("sampled") == "continuous"
+                  ? ControlMode::kContinuous
+                  : ControlMode::kSampled;
+  // 0: the scenario's own duration; a day of simulated time is far beyond any shipped scenario.
+  o.t_end_s = t.optionalNumber("t_end", {0.0, 86400.0, false, false, false, "s (0: the scenario's)"}).value_or(0.0);
   return o;
 }
 
 }  // namespace
 
 std::shared_ptr<const EvaluationJob> loadEvaluationJob(const toml::table& root, const std::string& path) {
-  const std::string job = stringKey(root, "job", "spec", "analyze");
-  const toml::table* base = root["base"].as_table();
-  if (root.get("base") && !base) throw ParameterError("base", "must be a table");
+  const TomlTableReader t(root, "");
+  const std::string job = t.optionalString("job", {"analyze", "sim"}).value_or("analyze");
+  const toml::table* base = t.optionalTable("base");
   if (job == "analyze") {
-    if (root.get("sim")) throw ParameterError("sim", "a [sim] table needs job = \"sim\"");
+    if (t.has("sim")) throw ParameterError("sim", "a [sim] table needs job = \"sim\"");
     ProblemConfig config = ProblemConfig::defaults();
-    if (base) {
-      std::ostringstream text;
-      text << *base;
-      config.mergeText(text.str(), "[base] of " + path);
-    }
+    if (base) config.mergeTable(*base, "[base] ");
     return std::make_shared<AnalyzeJob>(config);
   }
-  if (job != "sim") throw ParameterError("job", "must be analyze or sim, got '" + job + "'");
-  const toml::table* sim = root["sim"].as_table();
-  if (!sim) throw ParameterError("sim", "job = \"sim\" needs a [sim] table with the scenario");
-  const std::string name = stringKey(*sim, "scenario", "sim", "");
-  const Scenario& scenario = findScenario(name);
-  ScenarioRunOptions options = simOptions(*sim, path);
+  const toml::table* sim = t.optionalTable("sim");
+  if (!sim) throw ParameterError("sim", "job = \"sim\" needs a [sim] table with the scenario (in " + path + ")");
+  const Scenario& scenario = findScenario(TomlTableReader(*sim, "[sim] ").string("scenario"));
+  ScenarioRunOptions options = simOptions(*sim);
   if (base)
     for (const auto& [raw, node] : *base) {
-      const std::optional<double> v = node.value<double>();
-      if (!v) throw ParameterError("base." + std::string(raw.str()), "must be a number");
-      options.overrides[std::string(raw.str())] = *v;
+      const std::string name(raw.str());
+      options.overrides[name] = tomlNodeNumber(node, "[base] " + name, {-1e300, 1e300, false, false, false, ""});
     }
   return std::make_shared<SimulationJob>(scenario, options);
 }

@@ -16,6 +16,7 @@
 // Grid and list parameters form a Cartesian product, the first parameter outermost; Latin-
 // hypercube parameters (all or none of them) draw `samples` stratified points with the seed.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,12 @@ struct SweepParameter {
   std::vector<double> values;  ///< for List
 };
 
+/// At most this many points in one sweep (each parameter's count, samples, and their product),
+/// unless --allow-large: the point list is held in memory (about 50 bytes a point for two
+/// parameters) and each point is one analysis or simulation.
+constexpr int64_t kMaxSweepPoints = 10'000'000;
+constexpr int64_t kMaxSweepPointsAllowLarge = 100'000'000;
+
 struct SweepSpec {
   std::vector<SweepParameter> parameters;
   std::vector<std::string> outputs;
@@ -42,8 +49,11 @@ struct SweepSpec {
   unsigned seed = 1;
   std::shared_ptr<const EvaluationJob> job;  ///< what each point evaluates (with its base)
 
-  /// Throws ParameterError naming the key and value at fault.
-  static SweepSpec load(const std::string& path);
+  /// Throws ParameterError naming the key and value at fault, as the user wrote it
+  /// ("[[parameter]] 2: count"); allow_large raises the point limit to kMaxSweepPointsAllowLarge.
+  static SweepSpec load(const std::string& path, bool allow_large = false);
+  /// The number of points (a double: the product of the counts may exceed every integer type).
+  double pointCount() const;
   /// Every point's parameter values, in point-index order.
   std::vector<std::vector<double>> points() const;
   std::vector<std::string> parameterNames() const;

@@ -12,7 +12,7 @@
 #include <nlopt.hpp>
 #include <toml++/toml.h>
 
-#include "models/linear/toml_file.hpp"
+#include "config/toml_reader.hpp"
 #include "models/parameter_error.hpp"
 #include "sweeps/analyze_job.hpp"
 #include "sweeps/parallel_executor.hpp"
@@ -30,54 +30,79 @@ nlopt::algorithm algorithmOf(const std::string& name) {
 
 }  // namespace
 
+namespace {
+
+const NumberRange kFinite{-1e300, 1e300, false, false, false, ""};
+
+TuneVariable readVariable(const toml::table& table, size_t index, const EvaluationJob& job) {
+  const TomlTableReader t(table, "[[variable]] " + std::to_string(index + 1) + ": ");
+  t.allowOnly({"name", "from", "to", "start"});
+  TuneVariable v;
+  v.name = t.string("name");
+  if (!job.hasParameter(v.name))
+    throw ParameterError(t.field("name"), "'" + v.name + "' is not a parameter of " + job.description());
+  v.from = t.number("from", kFinite);
+  v.to = t.number("to", kFinite);
+  if (!(v.to > v.from)) throw ParameterError(t.field("to"), formatNumber(v.to), "must be > from = " + formatNumber(v.from));
+  v.start = t.optionalNumber("start", {v.from, v.to, false, false, false, "(within [from, to])"}).value_or(0.5 * (v.from + v.to));
+  return v;
+}
+
+TuneConstraint readConstraint(const toml::table& table, size_t index, const EvaluationJob& job) {
+  const TomlTableReader t(table, "[[constraint]] " + std::to_string(index + 1) + ": ");
+  t.allowOnly({"output", "min", "max"});
+  TuneConstraint c;
+  c.output = t.string("output");
+  if (!job.hasOutput(c.output))
+    throw ParameterError(t.field("output"), "unknown output '" + c.output + "' of " + job.description());
+  if (t.has("min") == t.has("max")) throw ParameterError(t.field("min"), "give exactly one of min or max");
+  c.is_minimum = t.has("min");
+  c.bound = t.number(c.is_minimum ? "min" : "max", kFinite);  // a NaN or infinite bound constrains nothing
+  return c;
+}
+
+}  // namespace
+
 TuneSpec TuneSpec::load(const std::string& path) {
   const toml::table root = parseTomlFile(path, "tune spec");
+  const TomlTableReader t(root, "");
+  t.allowOnly({"job", "sim", "base", "algorithm", "maximize", "minimize", "starts", "seed", "max_evaluations", "xtol_rel",
+               "variable", "constraint"});
   TuneSpec s;
   s.job = loadEvaluationJob(root, path);
-  for (const auto& [raw, node] : root) {
-    const std::string key(raw.str());
-    if (key == "algorithm") s.algorithm = node.value<std::string>().value_or("?");
-    else if (key == "maximize") s.maximize_variable = node.value<std::string>().value_or("");
-    else if (key == "minimize") s.minimize_output = node.value<std::string>().value_or("");
-    else if (key == "starts") s.starts = static_cast<int>(node.value<int64_t>().value_or(0));
-    else if (key == "seed") s.seed = static_cast<unsigned>(node.value<int64_t>().value_or(1));
-    else if (key == "max_evaluations") s.max_evaluations = static_cast<int>(node.value<int64_t>().value_or(0));
-    else if (key == "xtol_rel") s.xtol_rel = node.value<double>().value_or(-1.0);
-    else if (key != "variable" && key != "constraint" && !isEvaluationJobKey(key))
-      throw ParameterError(key, "unknown key in tune spec " + path);
-  }
-  algorithmOf(s.algorithm);
-  if (s.starts < 1) throw ParameterError("starts", "must be an integer >= 1");
-  if (s.max_evaluations < 1) throw ParameterError("max_evaluations", "must be an integer >= 1");
-  if (!(s.xtol_rel > 0.0)) throw ParameterError("xtol_rel", "must be > 0");
-  if (const toml::array* vars = root["variable"].as_array())
+  s.algorithm = t.optionalString("algorithm", {"cobyla", "isres", "auglag"}).value_or("cobyla");
+  s.maximize_variable = t.optionalString("maximize").value_or("");
+  s.minimize_output = t.optionalString("minimize").value_or("");
+  s.starts = static_cast<int>(t.optionalInteger("starts", 1, kMaxTuneStarts).value_or(1));
+  s.seed = static_cast<unsigned>(t.optionalInteger("seed", 0, 4294967295).value_or(1));
+  s.max_evaluations = static_cast<int>(t.optionalInteger("max_evaluations", 1, kMaxTuneEvaluations).value_or(300));
+  if (static_cast<int64_t>(s.starts) * s.max_evaluations > kMaxTuneEvaluations)
+    throw ParameterError("starts", std::to_string(s.starts),
+                         "starts x max_evaluations = " + std::to_string(static_cast<int64_t>(s.starts) * s.max_evaluations) +
+                             " exceeds the limit of " + std::to_string(kMaxTuneEvaluations) + " evaluations");
+  s.xtol_rel = t.optionalNumber("xtol_rel", {0.0, 1.0, true, false, false, ""}).value_or(1e-9);
+  if (const toml::array* vars = t.optionalArray("variable"))
     for (size_t i = 0; i < vars->size(); ++i) {
-      const std::string where = "variable[" + std::to_string(i + 1) + "]";
-      const toml::table* t = (*vars)[i].as_table();
-      if (!t) throw ParameterError(where, "must be a table");
-      TuneVariable v{t->get("name") ? (*t)["name"].value<std::string>().value_or("") : "", tomlNumber(*t, "from", where),
-                     tomlNumber(*t, "to", where), 0.0};
-      if (!s.job->hasParameter(v.name))
-        throw ParameterError(where + ".name", "unknown parameter '" + v.name + "' of " + s.job->description());
-      if (!(v.to > v.from)) throw ParameterError(where + ".to", v.to, "must be > from");
-      v.start = t->get("start") ? tomlNumber(*t, "start", where) : 0.5 * (v.from + v.to);
-      if (v.start < v.from || v.start > v.to) throw ParameterError(where + ".start", v.start, "must lie in [from, to]");
+      const toml::table* table = (*vars)[i].as_table();
+      if (!table) throw ParameterError("variable", "every [[variable]] must be a table");
+      TuneVariable v = readVariable(*table, i, *s.job);
+      for (size_t k = 0; k < s.variables.size(); ++k)
+        if (s.variables[k].name == v.name)
+          throw ParameterError("[[variable]] " + std::to_string(i + 1) + ": name",
+                               "'" + v.name + "' is already [[variable]] " + std::to_string(k + 1));
       s.variables.push_back(v);
     }
   if (s.variables.empty()) throw ParameterError("variable", "a tune spec needs at least one [[variable]]");
-  if (const toml::array* cons = root["constraint"].as_array())
+  if (const toml::array* cons = t.optionalArray("constraint"))
     for (size_t i = 0; i < cons->size(); ++i) {
-      const std::string where = "constraint[" + std::to_string(i + 1) + "]";
-      const toml::table* t = (*cons)[i].as_table();
-      if (!t) throw ParameterError(where, "must be a table");
-      TuneConstraint c;
-      c.output = (*t)["output"].value<std::string>().value_or("");
-      if (!s.job->hasOutput(c.output))
-        throw ParameterError(where + ".output", "unknown output '" + c.output + "' of " + s.job->description());
-      if (t->get("min") && t->get("max")) throw ParameterError(where, "give min or max, not both");
-      c.is_minimum = t->get("min") != nullptr;
-      if (!c.is_minimum && !t->get("max")) throw ParameterError(where, "needs min or max");
-      c.bound = tomlNumber(*t, c.is_minimum ? "min" : "max", where);
+      const toml::table* table = (*cons)[i].as_table();
+      if (!table) throw ParameterError("constraint", "every [[constraint]] must be a table");
+      TuneConstraint c = readConstraint(*table, i, *s.job);
+      for (size_t k = 0; k < s.constraints.size(); ++k)
+        if (s.constraints[k].output == c.output && s.constraints[k].is_minimum == c.is_minimum)
+          throw ParameterError("[[constraint]] " + std::to_string(i + 1) + ": output",
+                               "'" + c.output + "' already has a " + (c.is_minimum ? "min" : "max") + " in [[constraint]] " +
+                                   std::to_string(k + 1));
       s.constraints.push_back(c);
     }
   const bool maximizes = !s.maximize_variable.empty(), minimizes = !s.minimize_output.empty();

@@ -26,6 +26,7 @@
 // last point, not always its best). Starts run on worker threads, each seeding NLopt's
 // thread-local generator.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,10 @@ struct TuneConstraint {
   double bound = 0.0;
 };
 
+/// Limits on a tune spec's work: starts, and starts x max_evaluations in all.
+constexpr int64_t kMaxTuneStarts = 10'000;
+constexpr int64_t kMaxTuneEvaluations = 10'000'000;
+
 struct TuneSpec {
   std::string algorithm = "cobyla";
   std::string maximize_variable;  ///< either this ...
@@ -58,6 +63,7 @@ struct TuneSpec {
   std::vector<TuneConstraint> constraints;
   std::shared_ptr<const EvaluationJob> job;  ///< vmc analyze (default) or a vmc sim scenario, with its [base]
 
+  /// Throws ParameterError naming the key as the user wrote it ("[[variable]] 1: from", "starts").
   static TuneSpec load(const std::string& path);
 };
 

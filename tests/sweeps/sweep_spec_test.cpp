@@ -57,9 +57,9 @@ TEST(SweepSpec, ErrorsNameTheKey) {
     }
     return std::string("no error");
   };
-  EXPECT_NE(message("[[parameter]]\nname = \"nope\"\nfrom = 1.0\nto = 2.0\ncount = 3\n").find("parameter[1].name"), std::string::npos);
+  EXPECT_NE(message("[[parameter]]\nname = \"nope\"\nfrom = 1.0\nto = 2.0\ncount = 3\n").find("[[parameter]] 1: name"), std::string::npos);
   EXPECT_NE(message("[[parameter]]\nname = \"wv\"\ngrid = \"cubic\"\n").find("cubic"), std::string::npos);
-  EXPECT_NE(message("[[parameter]]\nname = \"wv\"\nfrom = 5.0\nto = 1.0\ncount = 3\n").find("parameter[1].to"), std::string::npos);
+  EXPECT_NE(message("[[parameter]]\nname = \"wv\"\nfrom = 5.0\nto = 1.0\ncount = 3\n").find("[[parameter]] 1: to"), std::string::npos);
   EXPECT_NE(message("outputs = [\"speed\"]\n[[parameter]]\nname = \"wv\"\nfrom = 1.0\nto = 2.0\ncount = 2\n").find("speed"), std::string::npos);
   EXPECT_NE(message("wv = = 3\n").find("line 1"), std::string::npos);
   EXPECT_NE(message("outputs = [\"stable\"]\n").find("at least one"), std::string::npos);

@@ -1,8 +1,11 @@
 #pragma once
 // The user-facing description of a linear VMC problem: named scalar parameters (the flags of
 // `vmc analyze`, the keys of a TOML config file, the parameters of a sweep) plus optional matrices
-// for MIMO problems, and how it becomes a LinearVmcProblem.
+// for MIMO problems, and how it becomes a LinearVmcProblem (the plain model of models/linear).
 // Precedence: built-in defaults (thesis chapter 8) < config file < command-line flags (cli/problem_flags).
+//
+// Every scalar has an accepted range, checked where the value enters (flag, TOML key, sweep point)
+// and named as the user wrote it; see scalarParameters() for why the ranges keep the numerics finite.
 
 #include <map>
 #include <optional>
@@ -11,6 +14,7 @@
 
 #include <Eigen/Dense>
 
+#include "config/toml_reader.hpp"
 #include "models/linear/linear_vmc_problem.hpp"
 
 namespace vmc {
@@ -19,13 +23,15 @@ struct ScalarParameter {
   std::string key;          ///< flag --key and config key
   double default_value;
   std::string description;  ///< with units
-  bool positive;            ///< must be > 0 (else >= 0 or free, see validation)
+  NumberRange range;        ///< accepted values (NaN is "derived" only where the default is NaN)
 };
 
 /// Every scalar parameter, in the order --help lists them.
 const std::vector<ScalarParameter>& scalarParameters();
-/// Throws ParameterError unless the value is allowed for the parameter.
-void checkScalarValue(const ScalarParameter& parameter, double value);
+/// The parameter named key; throws ParameterError(field, ...) if there is none.
+const ScalarParameter& scalarParameter(const std::string& key, const std::string& field);
+/// Throws ParameterError naming field (default: the key) unless the value is in the parameter's range.
+void checkScalarValue(const ScalarParameter& parameter, double value, const std::string& field = "");
 /// Throws ParameterError (naming field) unless the actuator name is known.
 void checkActuatorName(const std::string& field, const std::string& name);
 
@@ -41,10 +47,11 @@ struct ProblemConfig {
   double operator[](const std::string& key) const { return values.at(key); }
   /// Defaults of thesis chapter 8.
   static ProblemConfig defaults();
-  /// Reads a TOML file (see configs/ for examples); throws ConfigError naming the key and value.
+  /// Reads a TOML file (see configs/ for examples); throws ParameterError naming the key and value.
   void mergeFile(const std::string& path);
-  /// The same for TOML text already in memory (e.g. a table of a sweep spec); source names it in errors.
-  void mergeText(const std::string& toml_text, const std::string& source);
+  /// The same for a table already parsed (the [base] of a sweep or tune spec); prefix names its
+  /// keys in messages ("[base] ").
+  void mergeTable(const toml::table& table, const std::string& prefix);
   /// Builds and validates the problem; throws ParameterError.
   LinearVmcProblem build() const;
   /// True where the key changes the problem as built from this config (false: wv with MIMO matrices).
