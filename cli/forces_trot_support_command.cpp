@@ -1,10 +1,12 @@
 #include "cli/forces_trot_support_command.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
 #include <nlohmann/json.hpp>
 
+#include "cli/vector_option.hpp"
 #include "models/parameter_error.hpp"
 
 namespace vmc::cli {
@@ -65,6 +67,19 @@ TrotSupportCommand::TrotSupportCommand(CLI::App& forces) {
 
 TrotSupportCommand::Inputs TrotSupportCommand::inputs() const {
   Inputs in;
+  // Lengths from 1 mm to 100 m: a quadruped of any size, while det Q (a product of lengths, the
+  // test for the feet-and-hips singularity) stays far above round-off. --w = 1e-308 made det Q
+  // vanish and was reported as a singular joint configuration.
+  const NumberRange offset{0.0, kLinkLengthRange.hi, false, false, false, "m"};
+  requireInRange("--a0", geometry_.a0, offset);
+  requireInRange("--a1", geometry_.a1, kLinkLengthRange);
+  requireInRange("--a2", geometry_.a2, kLinkLengthRange);
+  requireInRange("--l", geometry_.l, kLinkLengthRange);
+  requireInRange("--w", geometry_.w, kLinkLengthRange);
+  requireInRange("--h", geometry_.h, offset);
+  requireInRange("--mass", mass_, {0.0, 1e6, false, false, false, "kg"});
+  requireInRange("--g", g_, {0.0, 1e3, false, false, false, "m/s^2"});
+  requireInRange("--pitch", pitch_, {-M_PI, M_PI, false, false, false, "rad"});
   validate(geometry_);
   in.geometry = geometry_;
   if (legs_.size() != 2)
@@ -77,10 +92,10 @@ TrotSupportCommand::Inputs TrotSupportCommand::inputs() const {
   in.joints_front = Eigen::Vector3d(joints_[0], joints_[1], joints_[2]);
   in.joints_hind = Eigen::Vector3d(joints_[3], joints_[4], joints_[5]);
   for (int i = 0; i < 5; ++i) in.wrench(i) = wrench_[static_cast<std::size_t>(i)];
+  for (double v : wrench_) requireInRange("--wrench", v, kForceRange);
+  for (double v : joints_) requireInRange("--joints", v, kJointAngleRange);
   in.pitch = pitch_;
-  requireNonNegative("mass", mass_, "kg");
   in.mass = mass_;
-  requireNonNegative("g", g_, "m/s^2");
   in.g = g_;
   return in;
 }

@@ -21,8 +21,9 @@ LocusCommand::LocusCommand(CLI::App& parent) {
   flags_ = std::make_unique<ProblemFlags>(*app_);
   app_->add_option("--param", param_, "the parameter that moves: any of the scalar flags, e.g. wv, ks, wn, zn, mr")
       ->capture_default_str();
-  app_->add_option("--from", from_, "start of the range (the parameter's unit)")->capture_default_str();
-  app_->add_option("--to", to_, "end of the range")->capture_default_str();
+  app_->add_option("--from", from_text_, "start of the range (the parameter's unit, within its range: see vmc analyze --help)")
+      ->capture_default_str();
+  app_->add_option("--to", to_text_, "end of the range (> --from, within the parameter's range)")->capture_default_str();
   app_->add_option("--max-move", max_move_, "largest relative pole movement per step (adaptive stepping)")
       ->capture_default_str();
   app_->add_flag("--json", json_, "print one JSON object instead of the table");
@@ -31,26 +32,30 @@ LocusCommand::LocusCommand(CLI::App& parent) {
 
 int LocusCommand::run() {
   const ProblemConfig base = flags_->resolve();
-  if (!base.values.count(param_)) throw ParameterError("param", "unknown parameter '" + param_ + "'");
+  const ScalarParameter& moving = scalarParameter(param_, "--param");
   if (!base.affectsProblem(param_))
-    throw ParameterError("param", "'" + param_ + "' does not change the poles of this problem (actuator " +
-                                      base.actuator + (base.mimo ? ", MIMO matrices" : "") + ")");
-  if (!(max_move_ > 0.0 && max_move_ < 1.0)) throw ParameterError("max-move", max_move_, "must be in (0, 1)");
+    throw ParameterError("--param", "'" + param_ + "' does not change the poles of this problem (actuator " +
+                                        base.actuator + (base.mimo ? ", MIMO matrices" : "") + ")");
+  const double from = parseNumber("--from", from_text_), to = parseNumber("--to", to_text_);
+  requireInRange("--from", from, moving.range);
+  requireInRange("--to", to, moving.range);
+  if (!(to > from)) throw ParameterError("--from", formatNumber(from), "must be < --to = " + formatNumber(to));
+  if (!(max_move_ > 0.0 && max_move_ < 1.0)) throw ParameterError("--max-move", max_move_, "must be in (0, 1)");
   const auto poles_at = [&base, this](double value) {
     ProblemConfig c = base;
     c.values[param_] = value;
     return actualClosedLoopSystem(c.build()).poles();
   };
-  poles_at(from_);  // both ends must be valid parameter values: fail before any work
-  poles_at(to_);
+  poles_at(from);  // both ends must be valid parameter values: fail before any work
+  poles_at(to);
   LocusOptions options;
-  options.from = from_;
-  options.to = to_;
+  options.from = from;
+  options.to = to;
   options.max_move_fraction = max_move_;
   const Locus locus = computeLocus(poles_at, options);
-  const nlohmann::json json = locusJson(locus, param_, from_, to_);
+  const nlohmann::json json = locusJson(locus, param_, from, to);
   if (json_) std::cout << json.dump() << "\n";
-  else printLocusTable(std::cout, locus, param_, from_, to_);
+  else printLocusTable(std::cout, locus, param_, from, to);
   if (!out_dir_.empty()) {
     OutputDirectory out(out_dir_);
     std::ofstream(out.file("locus.json")) << json.dump() << "\n";

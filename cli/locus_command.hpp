@@ -16,7 +16,7 @@ class LocusCommand : public Command {
  private:
   std::unique_ptr<ProblemFlags> flags_;
   std::string param_ = "wv";
-  double from_ = 1.0, to_ = 60.0;
+  std::string from_text_ = "1", to_text_ = "60";  ///< parsed in run(): errors name --from / --to
   double max_move_ = 0.02;
   bool json_ = false;
   std::string out_dir_;

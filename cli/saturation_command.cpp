@@ -50,15 +50,16 @@ void writeKneeSweep(const OutputDirectory& out, const PlanarLegGeometry& g, cons
 }  // namespace
 
 int SaturationSingleLegCommand::run() {
-  requirePositive("L1", tibia_, "tibia length, m");
-  requirePositive("L2", femur_, "femur length, m");
+  requireInRange("--L1", tibia_, kLinkLengthRange);
+  requireInRange("--L2", femur_, kLinkLengthRange);
   const PlanarLegGeometry g{tibia_, femur_};
-  const Eigen::Vector2d limits = requireCount("tau-max", tau_max_, 2);
-  if ((limits.array() < 0.0).any()) throw ParameterError("tau-max", limits.minCoeff(), "torque limits must be >= 0 (N m)");
-  const Eigen::Vector2d direction = requireCount("direction", direction_, 2);
-  if (direction.norm() == 0.0) throw ParameterError("direction", "must not be the zero vector");
+  const Eigen::Vector2d limits = requireCount("--tau-max", tau_max_, 2, {0.0, kForceRange.hi, false, false, false, "N m"});
+  const Eigen::Vector2d direction = requireCount("--direction", direction_, 2, kForceRange);
+  // stableNorm: (1e-200, 0) is a direction, though its squared norm underflows to zero.
+  if (direction.stableNorm() == 0.0) throw ParameterError("--direction", "must not be the zero vector");
+  const Eigen::Vector2d unit = direction / direction.stableNorm();
   const Eigen::Vector3d q = joints_.empty() ? Eigen::Vector3d(ankleForHipAboveFoot(g, 0.6), 0.6, 0.0)
-                                            : Eigen::Vector3d(requireCount("joints", joints_, 3));
+                                            : Eigen::Vector3d(requireCount("--joints", joints_, 3, kJointAngleRange));
   LimpAnkleMap map;
   try {
     map = limpAnkleMap(g, q);
@@ -66,14 +67,14 @@ int SaturationSingleLegCommand::run() {
     throw ParameterError("joints", e.what());
   }
   const LegTorqueLimits tau{limits(0), limits(1)};
-  const double alpha = largestForceAlong(map.torque_map, limits, direction.normalized());
+  const double alpha = largestForceAlong(map.torque_map, limits, unit);
   nlohmann::json vertices = nlohmann::json::array();
   if (!map.conditioning.singular)
     for (const Eigen::VectorXd& v : forcePolytopeVertices(map.torque_map, limits)) vertices.push_back({v(0), v(1)});
-  const Eigen::Vector2d force = direction.normalized() * alpha;
+  const Eigen::Vector2d force = unit * alpha;
   nlohmann::json j = {{"mechanism", "single-leg"},
                       {"joints", {q(0), q(1), q(2)}},
-                      {"direction", {direction.normalized()(0), direction.normalized()(1)}},
+                      {"direction", {unit(0), unit(1)}},
                       {"largest_force", jsonNumber(alpha)},
                       {"force_at_limit", {jsonNumber(force(0)), jsonNumber(force(1))}},
                       {"torque_map", {{map.torque_map(0, 0), map.torque_map(0, 1)}, {map.torque_map(1, 0), map.torque_map(1, 1)}}},
@@ -85,8 +86,8 @@ int SaturationSingleLegCommand::run() {
   else {
     std::cout << std::setprecision(6) << "Single leg, limp ankle (thesis 3.7, 6.1): knee limit " << tau.knee_n_m
               << " N m, hip limit " << tau.hip_n_m << " N m\n  joints (a, k, h) = (" << q(0) << ", " << q(1) << ", "
-              << q(2) << ") rad\n  largest force along (f_z, f_theta) = (" << direction.normalized()(0) << ", "
-              << direction.normalized()(1) << "): " << alpha << "\n";
+              << q(2) << ") rad\n  largest force along (f_z, f_theta) = (" << unit(0) << ", "
+              << unit(1) << "): " << alpha << "\n";
     if (!map.singularity.empty()) std::cout << "  SINGULAR: " << map.singularity << "\n";
   }
   if (!out_dir_.empty()) {

@@ -6,6 +6,7 @@
 
 #include <unistd.h>
 
+#include "config/toml_reader.hpp"
 #include "models/parameter_error.hpp"
 #include "reports/progress_bar.hpp"
 #include "reports/simulation_report.hpp"
@@ -88,6 +89,9 @@ int SimCommand::run() {
   }
   if (scenario_.empty()) throw ParameterError("scenario", "is required (one of the names in vmc sim --list)");
   const Scenario& scenario = findScenario(scenario_);
+  // CLI11's PositiveNumber lets nan and inf through (0 means "not given": the scenario's own).
+  if (t_end_ != 0.0) requireInRange("--t-end", t_end_, {0.0, 86400.0, true, false, false, "s"});
+  if (rtol_ != 0.0) requireInRange("--rtol", rtol_, {1e-14, 0.1, false, false, false, ""});
   ScenarioRunOptions options;
   options.t_end_s = t_end_;
   options.actuator = actuator_;

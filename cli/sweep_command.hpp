@@ -15,7 +15,9 @@ class SweepCommand : public Command {
  private:
   std::string spec_path_, out_csv_, plots_dir_;
   int threads_ = 0;
+  CLI::Option* jobs_option_ = nullptr;
   bool resume_ = false;
+  bool allow_large_ = false;
 };
 
 }  // namespace vmc::cli

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/jobs_option.hpp"
 #include "plots/plot_writer.hpp"
 #include "reports/json_numbers.hpp"
 #include "sweeps/tuning.hpp"
@@ -16,12 +17,14 @@ namespace vmc::cli {
 TuneCommand::TuneCommand(CLI::App& parent) {
   app_ = parent.add_subcommand(
       "tune",
-      "Tune virtual gains with NLopt (cobyla, isres, auglag): maximise a parameter or minimise an output of "
+      std::string("Tune virtual gains with NLopt (cobyla, isres, auglag): maximise a parameter or minimise an output of "
       "vmc analyze subject to requirements such as small_gain_margin >= 1 or passivity_margin >= 0 (a TOML spec, "
-      "see configs/tune-*.toml). Multi-start on worker threads, fixed seeds.");
+      "see configs/tune-*.toml). Multi-start on worker threads, fixed seeds. Limits: starts in [1, ") +
+      std::to_string(kMaxTuneStarts) + "], max_evaluations >= 1 with starts x max_evaluations <= " +
+      std::to_string(kMaxTuneEvaluations) + ", seed in [0, 4294967295], xtol_rel in (0, 1].");
   app_->add_option("spec", spec_path_, "tune spec (TOML)")->required()->check(CLI::ExistingFile);
   app_->add_flag("--json", json_, "print one JSON object");
-  app_->add_option("-j,--jobs", threads_, "threads for the starts (default: all cores)");
+  jobs_option_ = app_->add_option("-j,--jobs", threads_, "threads for the starts, 1 to " + std::to_string(kMaxThreads) + " (default: all cores)");
   app_->add_option("--out", out_dir_, "write the result, the convergence history (CSV) and its plot to this folder");
 }
 
@@ -35,8 +38,8 @@ nlohmann::json pointJson(const TuneSpec& spec, const TunePoint& p) {
 }  // namespace
 
 int TuneCommand::run() {
+  const int threads = threadCount(jobs_option_, threads_);
   const TuneSpec spec = TuneSpec::load(spec_path_);
-  const int threads = threads_ > 0 ? threads_ : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const TuneResult r = tune(spec, threads);
   nlohmann::json history = nlohmann::json::array();
   for (const auto& [k, f] : r.history) history.push_back({k, jsonNumber(f)});

@@ -15,6 +15,7 @@ class TuneCommand : public Command {
  private:
   std::string spec_path_, out_dir_;
   int threads_ = 0;
+  CLI::Option* jobs_option_ = nullptr;
   bool json_ = false;
 };
 

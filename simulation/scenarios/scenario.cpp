@@ -56,6 +56,11 @@ ScenarioParameters withOverrides(const ScenarioParameters& defaults, const std::
       throw ParameterError(name, value, "is not a parameter of this scenario (known: " + known + ")");
     }
     if (!std::isfinite(value)) throw ParameterError(name, value, "must be a finite number (" + it->second.unit + ")");
+    if (value < it->second.min || value > it->second.max) {
+      std::ostringstream range;
+      range << "must be in [" << it->second.min << ", " << it->second.max << "] " << it->second.unit;
+      throw ParameterError(name, value, range.str());
+    }
     it->second.value = value;
   }
   return p;

@@ -39,6 +39,7 @@ struct ScenarioEvaluation {
 struct ScenarioParameter {
   double value = 0.0;
   std::string unit, doc;
+  double min = -1e300, max = 1e300;  ///< accepted values, checked (and named) by withOverrides
 };
 using ScenarioParameters = std::map<std::string, ScenarioParameter>;
 
@@ -68,7 +69,8 @@ const std::vector<std::unique_ptr<Scenario>>& scenarioRegistry();
 /// Throws ParameterError("scenario", ...) listing the known names.
 const Scenario& findScenario(const std::string& name);
 
-/// Merges overrides into the defaults; an unknown name throws ParameterError naming it.
+/// Merges overrides into the defaults; an unknown name, or a value outside [min, max], throws
+/// ParameterError naming the parameter as the user wrote it (--set NAME=VALUE, [base] NAME).
 ScenarioParameters withOverrides(const ScenarioParameters& defaults, const std::map<std::string, double>& overrides);
 
 }  // namespace vmc

@@ -39,8 +39,8 @@ RobotSetup springTurkeyRobot(const ScenarioParameters& p) {
 
 ScenarioParameters robotParameters() {
   return {
-      {"hip_torque_limit", {12.0, "N m", "hip actuator saturation (section 9.1)"}},
-      {"knee_torque_limit", {18.0, "N m", "knee actuator saturation (section 9.1)"}},
+      {"hip_torque_limit", {12.0, "N m", "hip actuator saturation (section 9.1)", 1e-6, 1e6}},
+      {"knee_torque_limit", {18.0, "N m", "knee actuator saturation (section 9.1)", 1e-6, 1e6}},
       {"sea_bandwidth_hz", {20.0, "Hz", "SEA natural frequency w_n / 2 pi (and the bandlimited source's bandwidth)"}},
       {"ground_stiffness", {2.0e4, "N/m", "ground contact normal stiffness"}},
       {"friction", {0.8, "-", "Coulomb friction coefficient of the feet"}},
