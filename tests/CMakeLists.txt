@@ -44,3 +44,17 @@ target_compile_definitions(vmc_sweep_cli_tests PRIVATE VMC_BINARY="$<TARGET_FILE
                                                         VMC_MPIRUN="${VMC_MPIRUN_EXECUTABLE}")
 add_dependencies(vmc_sweep_cli_tests vmc)
 gtest_discover_tests(vmc_sweep_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# Issue 9's input cases: exit 2, one line, the user's names, the documented limits and ranges.
+add_executable(vmc_input_tests cli/input_validation_test.cpp)
+target_link_libraries(vmc_input_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(vmc_input_tests PRIVATE VMC_BINARY="$<TARGET_FILE:vmc>" VMC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(vmc_input_tests vmc)
+gtest_discover_tests(vmc_input_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# A deterministic fuzz test of the vmc binary (seeded from tests/fuzz/corpus; VMC_FUZZ_SEED replays).
+add_executable(vmc_fuzz_tests fuzz/fuzz_test.cpp)
+target_link_libraries(vmc_fuzz_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(vmc_fuzz_tests PRIVATE VMC_BINARY="$<TARGET_FILE:vmc>" VMC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(vmc_fuzz_tests vmc)
+gtest_discover_tests(vmc_fuzz_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200)

@@ -173,8 +173,17 @@ TEST(Issue9Case12, MessagesNameWhatTheUserTyped) {
   expectBadInput("analyze --wv 5x", {"--wv", "'5x' is not a number"});
   expectBadInput("forces trot-support --w=1e-308", {"--w = 1e-308", "[0.001, 100] m"});
   expectBadInput("forces dual-leg --L1 1e308 --joints=0,0.5,0,0.1,0.5,0 --wrench=0,1,0", {"--L1 = 1e+308"});
-  expectBadInput("saturation single-leg --direction=1e-320,0", {"--direction"});
+  expectBadInput("saturation single-leg --direction=1e308,0", {"--direction = 1e+308"});
   expectBadInput("sim knee-bends --set knee_torque_limit=-1e6", {"knee_torque_limit = -1e+06"});
+}
+
+TEST(Issue9Case12, TinyButNonzeroDirectionIsADirection) {
+  // Its squared norm underflows to zero; the direction is still (1, 0).
+  const CommandResult r = vmc("saturation single-leg --direction=1e-320,0 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_DOUBLE_EQ(j["direction"][0].get<double>(), 1.0);
+  EXPECT_EQ(j["largest_force"], nlohmann::json::parse(vmc("saturation single-leg --direction=1,0 --json").out)["largest_force"]);
 }
 
 TEST(Issue9Case12, MimoMatrixErrorsNameTheTomlKey) {
@@ -189,7 +198,8 @@ TEST(Issue9Case12, MimoMatrixErrorsNameTheTomlKey) {
   expectBadInput("analyze --config " + file("mimo3.toml", mimo("[[1.0, 2.0], [2.0, 1.0]]", two)), {"mimo.robot_mass", "eigenvalues"});
   expectBadInput("analyze --config " + file("mimo4.toml", mimo("[[1.0, 0.0], [0.0]]", two)), {"mimo.robot_mass", "row 2"});
   expectBadInput("analyze --config " + file("mimo5.toml", mimo("[[1.0, 0.0], [0.0, nan]]", two)), {"mimo.robot_mass (2,2) = nan"});
-  expectBadInput("sweep " + file("mimo6.toml", kListSweep + "[base.mimo]\nrobot_mass = " + three + "\n"), {"[base] mimo.robot_mass"});
+  expectBadInput("sweep " + file("mimo6.toml", kListSweep + "[base]\n" + mimo(three, two).replace(0, 6, "[base.mimo]")),
+                 {"[base] mimo.robot_mass", "is 3x3"});
 }
 
 // ---------------------------------------------------------------- case 15: -j
