@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# The sanitizer build CI runs after the normal one: AddressSanitizer + UndefinedBehaviorSanitizer
+# (leak detection on), -O1 without debug info, benchmarks off, in its own folder build-sanitize/,
+# then the whole ctest suite against it (the CLI tests and the fuzz test run the sanitized vmc).
+# LeakSanitizer suppressions (scripts/lsan-suppressions.txt) cover third-party libraries only.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/install-deps.sh
+cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Sanitize -DVMC_BUILD_BENCHMARKS=OFF
+cmake --build build-sanitize -j "$(nproc)"
+# halt_on_error / -fno-sanitize-recover: the first finding ends the process with a report, so
+# the test that ran it fails (the fuzz test also looks for the report's text on stderr).
+export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=0:strict_string_checks=1:check_initialization_order=1"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+export LSAN_OPTIONS="suppressions=$PWD/scripts/lsan-suppressions.txt:print_suppressions=0"
+ctest --test-dir build-sanitize --output-on-failure -j "$(nproc)"
