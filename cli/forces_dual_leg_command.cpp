@@ -25,10 +25,10 @@ DualLegCommand::DualLegCommand(CLI::App& forces) {
 }
 
 int DualLegCommand::run() {
-  requireInRange("--L1", tibia_, kLinkLengthRange);
-  requireInRange("--L2", femur_, kLinkLengthRange);
-  const Eigen::Matrix<double, 6, 1> q = requireCount("--joints", joints_, 6, kJointAngleRange);
-  const Eigen::Vector3d wrench = requireCount("--wrench", wrench_, 3, kForceRange);
+  requireInRange("L1", tibia_, kLinkLengthRange);
+  requireInRange("L2", femur_, kLinkLengthRange);
+  const Eigen::Matrix<double, 6, 1> q = requireCount("joints", joints_, 6, kJointAngleRange);
+  const Eigen::Vector3d wrench = requireCount("wrench", wrench_, 3, kForceRange);
   DualLegResult r;
   try {
     r = dualLegForces({tibia_, femur_}, q, wrench);

@@ -71,15 +71,15 @@ TrotSupportCommand::Inputs TrotSupportCommand::inputs() const {
   // test for the feet-and-hips singularity) stays far above round-off. --w = 1e-308 made det Q
   // vanish and was reported as a singular joint configuration.
   const NumberRange offset{0.0, kLinkLengthRange.hi, false, false, false, "m"};
-  requireInRange("--a0", geometry_.a0, offset);
-  requireInRange("--a1", geometry_.a1, kLinkLengthRange);
-  requireInRange("--a2", geometry_.a2, kLinkLengthRange);
-  requireInRange("--l", geometry_.l, kLinkLengthRange);
-  requireInRange("--w", geometry_.w, kLinkLengthRange);
-  requireInRange("--h", geometry_.h, offset);
-  requireInRange("--mass", mass_, {0.0, 1e6, false, false, false, "kg"});
-  requireInRange("--g", g_, {0.0, 1e3, false, false, false, "m/s^2"});
-  requireInRange("--pitch", pitch_, {-M_PI, M_PI, false, false, false, "rad"});
+  requireInRange("a0", geometry_.a0, offset);
+  requireInRange("a1", geometry_.a1, kLinkLengthRange);
+  requireInRange("a2", geometry_.a2, kLinkLengthRange);
+  requireInRange("l", geometry_.l, kLinkLengthRange);
+  requireInRange("w", geometry_.w, kLinkLengthRange);
+  requireInRange("h", geometry_.h, offset);
+  requireInRange("mass", mass_, {0.0, 1e6, false, false, false, "kg"});
+  requireInRange("g", g_, {0.0, 1e3, false, false, false, "m/s^2"});
+  requireInRange("pitch", pitch_, {-M_PI, M_PI, false, false, false, "rad"});
   validate(geometry_);
   in.geometry = geometry_;
   if (legs_.size() != 2)
@@ -92,8 +92,8 @@ TrotSupportCommand::Inputs TrotSupportCommand::inputs() const {
   in.joints_front = Eigen::Vector3d(joints_[0], joints_[1], joints_[2]);
   in.joints_hind = Eigen::Vector3d(joints_[3], joints_[4], joints_[5]);
   for (int i = 0; i < 5; ++i) in.wrench(i) = wrench_[static_cast<std::size_t>(i)];
-  for (double v : wrench_) requireInRange("--wrench", v, kForceRange);
-  for (double v : joints_) requireInRange("--joints", v, kJointAngleRange);
+  for (double v : wrench_) requireInRange("wrench", v, kForceRange);
+  for (double v : joints_) requireInRange("joints", v, kJointAngleRange);
   in.pitch = pitch_;
   in.mass = mass_;
   in.g = g_;

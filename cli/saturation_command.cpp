@@ -50,16 +50,16 @@ void writeKneeSweep(const OutputDirectory& out, const PlanarLegGeometry& g, cons
 }  // namespace
 
 int SaturationSingleLegCommand::run() {
-  requireInRange("--L1", tibia_, kLinkLengthRange);
-  requireInRange("--L2", femur_, kLinkLengthRange);
+  requireInRange("L1", tibia_, kLinkLengthRange);
+  requireInRange("L2", femur_, kLinkLengthRange);
   const PlanarLegGeometry g{tibia_, femur_};
-  const Eigen::Vector2d limits = requireCount("--tau-max", tau_max_, 2, {0.0, kForceRange.hi, false, false, false, "N m"});
-  const Eigen::Vector2d direction = requireCount("--direction", direction_, 2, kForceRange);
+  const Eigen::Vector2d limits = requireCount("tau-max", tau_max_, 2, {0.0, kForceRange.hi, false, false, false, "N m"});
+  const Eigen::Vector2d direction = requireCount("direction", direction_, 2, kForceRange);
   // stableNorm: (1e-200, 0) is a direction, though its squared norm underflows to zero.
-  if (direction.stableNorm() == 0.0) throw ParameterError("--direction", "must not be the zero vector");
+  if (direction.stableNorm() == 0.0) throw ParameterError("direction", "must not be the zero vector");
   const Eigen::Vector2d unit = direction / direction.stableNorm();
   const Eigen::Vector3d q = joints_.empty() ? Eigen::Vector3d(ankleForHipAboveFoot(g, 0.6), 0.6, 0.0)
-                                            : Eigen::Vector3d(requireCount("--joints", joints_, 3, kJointAngleRange));
+                                            : Eigen::Vector3d(requireCount("joints", joints_, 3, kJointAngleRange));
   LimpAnkleMap map;
   try {
     map = limpAnkleMap(g, q);

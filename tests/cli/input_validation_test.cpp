@@ -171,9 +171,10 @@ TEST(Issue9Case12, MessagesNameWhatTheUserTyped) {
   expectBadInput("locus --from=-5", {"--from = -5"});
   expectBadInput("analyze --wv ''", {"--wv", "'' is not a number"});
   expectBadInput("analyze --wv 5x", {"--wv", "'5x' is not a number"});
-  expectBadInput("forces trot-support --w=1e-308", {"--w = 1e-308", "[0.001, 100] m"});
-  expectBadInput("forces dual-leg --L1 1e308 --joints=0,0.5,0,0.1,0.5,0 --wrench=0,1,0", {"--L1 = 1e+308"});
-  expectBadInput("saturation single-leg --direction=1e308,0", {"--direction = 1e+308"});
+  expectBadInput("forces trot-support --w=1e-308", {"w = 1e-308", "[0.001, 100] m"});
+  expectBadInput("forces dual-leg --L1 1e308 --joints=0,0.5,0,0.1,0.5,0 --wrench=0,1,0", {"L1 = 1e+308"});
+  expectBadInput("saturation single-leg --direction=1e308,0", {"direction = 1e+308"});
+  // The mechanism commands name their fields without dashes, as their other messages do (joints, legs).
   expectBadInput("sim knee-bends --set knee_torque_limit=-1e6", {"knee_torque_limit = -1e+06"});
 }
 

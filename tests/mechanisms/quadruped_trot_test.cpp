@@ -473,13 +473,15 @@ TEST(TrotSupportCli, BadInputNamesTheField) {
   EXPECT_EQ(cliErrorField({}), "none");
 }
 
-TEST(TrotSupportCli, SingularConfigurationBecomesAParameterError) {
+TEST(TrotSupportCli, DegenerateGeometryIsRejectedByItsName) {
+  // w = 0 puts every hip on the centre line, singular (y_F = y_H) in every pose: the geometry is
+  // at fault, not the joints (issue 9: --w=1e-308 blamed joints).
   try {
     runCli({"--w", "0", "--joints=0,-0.5,1,0,-0.5,1"});
     FAIL() << "expected ParameterError";
   } catch (const vmc::ParameterError& e) {
-    EXPECT_EQ(e.field(), "joints");
-    EXPECT_NE(std::string(e.what()).find("y_F = y_H"), std::string::npos) << e.what();
+    EXPECT_EQ(e.field(), "w");
+    EXPECT_NE(std::string(e.what()).find("[0.001, 100] m"), std::string::npos) << e.what();
   }
 }
 
