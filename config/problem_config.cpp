@@ -54,6 +54,8 @@ const std::set<std::string> kSisoOnlyKeys = {"mr", "zv", "wv"};
 constexpr double kMatrixEntryLimit = 1e12;
 // 1 + K_p derived for sea-physical keeps at least 8 significant digits (see buildActuator).
 constexpr double kMinOnePlusKp = 1e-8;
+// The highest corner frequency a parameter combination may put in the problem (see buildActuator).
+constexpr double kMaxCornerRadS = 1e12;
 const NumberRange kMassEigenvalueRange{1e-6, 1e9, false, false, false, "kg"};
 
 }  // namespace
@@ -199,6 +201,14 @@ ActuatorModel buildActuator(const ProblemConfig& c) {
                            "the derived 1 + K_p = mm wn^2 / ks = " + formatNumber(one_plus_kp) + " must be >= " +
                                formatNumber(kMinOnePlusKp) + " (or give kp)");
   }
+  // B_s > 0 makes K(s) = k_s + B_s s, and Z improper, with its corner at w = k_s / B_s: a B_s of
+  // 1e-300 put a root near 1e301 rad/s, where the frequency search overflows. Keep the corner
+  // inside the analysed band (<= 1e12 rad/s, the wenv limit), or B_s = 0 exactly.
+  if (c["bs"] > 0.0 && !(c["ks"] / c["bs"] <= kMaxCornerRadS))
+    throw ParameterError("bs", formatNumber(c["bs"]),
+                         "with ks = " + formatNumber(c["ks"]) + " the spring's corner ks / bs = " +
+                             formatNumber(c["ks"] / c["bs"]) + " rad/s must be <= " + formatNumber(kMaxCornerRadS) +
+                             " (bs >= ks * 1e-12, or bs = 0)");
   SeaPhysicalParameters p = seaPhysicalFromNormalized(c["ks"], c["wn"], c["zn"], c["mm"]);
   p.spring_damping_n_s_per_m = c["bs"];
   if (!std::isnan(c["kp"])) p.compensator_kp = c["kp"];

@@ -190,4 +190,14 @@ const toml::table* TomlTableReader::optionalTable(const std::string& key) const 
   return node->as_table();
 }
 
+std::vector<const toml::table*> TomlTableReader::tableArray(const std::string& key) const {
+  std::vector<const toml::table*> tables;
+  if (const toml::array* array = optionalArray(key))
+    for (const toml::node& element : *array) {
+      if (!element.as_table()) throw ParameterError(field(key), "every [[" + key + "]] must be a table");
+      tables.push_back(element.as_table());
+    }
+  return tables;
+}
+
 }  // namespace vmc

@@ -75,6 +75,9 @@ class TomlTableReader {
   /// nullptr if absent; throws if present with another type.
   const toml::array* optionalArray(const std::string& key) const;
   const toml::table* optionalTable(const std::string& key) const;
+  /// The tables of an array of tables ([[key]] blocks), in order; empty if absent; throws if
+  /// key is not an array of tables.
+  std::vector<const toml::table*> tableArray(const std::string& key) const;
 
  private:
   const toml::table& table_;

@@ -104,12 +104,10 @@ SweepSpec SweepSpec::load(const std::string& path, bool allow_large) {
   const int64_t max_points = allow_large ? kMaxSweepPointsAllowLarge : kMaxSweepPoints;
   spec.samples = static_cast<int>(t.optionalInteger("samples", 1, max_points).value_or(0));
   spec.seed = static_cast<unsigned>(t.optionalInteger("seed", 0, 4294967295).value_or(1));
-  const toml::array* params = t.optionalArray("parameter");
-  if (!params || params->empty()) throw ParameterError("parameter", "a sweep needs at least one [[parameter]] table");
-  for (size_t i = 0; i < params->size(); ++i) {
-    const toml::table* table = (*params)[i].as_table();
-    if (!table) throw ParameterError("parameter", "every [[parameter]] must be a table");
-    SweepParameter p = readParameter(*table, i, *spec.job);
+  const std::vector<const toml::table*> params = t.tableArray("parameter");
+  if (params.empty()) throw ParameterError("parameter", "a sweep needs at least one [[parameter]] table");
+  for (size_t i = 0; i < params.size(); ++i) {
+    SweepParameter p = readParameter(*params[i], i, *spec.job);
     for (size_t k = 0; k < spec.parameters.size(); ++k)
       if (spec.parameters[k].name == p.name)
         throw ParameterError("[[parameter]] " + std::to_string(i + 1) + ": name",

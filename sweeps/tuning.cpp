@@ -81,30 +81,26 @@ TuneSpec TuneSpec::load(const std::string& path) {
                          "starts x max_evaluations = " + std::to_string(static_cast<int64_t>(s.starts) * s.max_evaluations) +
                              " exceeds the limit of " + std::to_string(kMaxTuneEvaluations) + " evaluations");
   s.xtol_rel = t.optionalNumber("xtol_rel", {0.0, 1.0, true, false, false, ""}).value_or(1e-9);
-  if (const toml::array* vars = t.optionalArray("variable"))
-    for (size_t i = 0; i < vars->size(); ++i) {
-      const toml::table* table = (*vars)[i].as_table();
-      if (!table) throw ParameterError("variable", "every [[variable]] must be a table");
-      TuneVariable v = readVariable(*table, i, *s.job);
-      for (size_t k = 0; k < s.variables.size(); ++k)
-        if (s.variables[k].name == v.name)
-          throw ParameterError("[[variable]] " + std::to_string(i + 1) + ": name",
-                               "'" + v.name + "' is already [[variable]] " + std::to_string(k + 1));
-      s.variables.push_back(v);
-    }
+  const std::vector<const toml::table*> variables = t.tableArray("variable");
+  for (size_t i = 0; i < variables.size(); ++i) {
+    TuneVariable v = readVariable(*variables[i], i, *s.job);
+    for (size_t k = 0; k < s.variables.size(); ++k)
+      if (s.variables[k].name == v.name)
+        throw ParameterError("[[variable]] " + std::to_string(i + 1) + ": name",
+                             "'" + v.name + "' is already [[variable]] " + std::to_string(k + 1));
+    s.variables.push_back(v);
+  }
   if (s.variables.empty()) throw ParameterError("variable", "a tune spec needs at least one [[variable]]");
-  if (const toml::array* cons = t.optionalArray("constraint"))
-    for (size_t i = 0; i < cons->size(); ++i) {
-      const toml::table* table = (*cons)[i].as_table();
-      if (!table) throw ParameterError("constraint", "every [[constraint]] must be a table");
-      TuneConstraint c = readConstraint(*table, i, *s.job);
-      for (size_t k = 0; k < s.constraints.size(); ++k)
-        if (s.constraints[k].output == c.output && s.constraints[k].is_minimum == c.is_minimum)
-          throw ParameterError("[[constraint]] " + std::to_string(i + 1) + ": output",
-                               "'" + c.output + "' already has a " + (c.is_minimum ? "min" : "max") + " in [[constraint]] " +
-                                   std::to_string(k + 1));
-      s.constraints.push_back(c);
-    }
+  const std::vector<const toml::table*> constraints = t.tableArray("constraint");
+  for (size_t i = 0; i < constraints.size(); ++i) {
+    TuneConstraint c = readConstraint(*constraints[i], i, *s.job);
+    for (size_t k = 0; k < s.constraints.size(); ++k)
+      if (s.constraints[k].output == c.output && s.constraints[k].is_minimum == c.is_minimum)
+        throw ParameterError("[[constraint]] " + std::to_string(i + 1) + ": output",
+                             "'" + c.output + "' already has a " + (c.is_minimum ? "min" : "max") + " in [[constraint]] " +
+                                 std::to_string(k + 1));
+    s.constraints.push_back(c);
+  }
   const bool maximizes = !s.maximize_variable.empty(), minimizes = !s.minimize_output.empty();
   if (maximizes == minimizes) throw ParameterError("maximize", "give exactly one of maximize (a variable) or minimize (an output)");
   if (maximizes && std::none_of(s.variables.begin(), s.variables.end(),

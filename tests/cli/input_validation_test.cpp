@@ -154,6 +154,9 @@ TEST(Issue9Case11, OutOfRangeMagnitudesAreExitTwoWithTheRange) {
   // In range one by one, but the derived compensator 1 + K_p = mm wn^2 / ks = 9e-19 would round to 0.
   expectBadInput("analyze --actuator sea-physical --ks 1e12 --mm 1e-9", {"mm, wn, ks", "1 + K_p", "or give kp"});
   EXPECT_EQ(vmc("analyze --json --actuator sea-physical --ks 1e12 --mm 1e-9 --kp 1").exit_code, 0);
+  // A spring damping so small that the spring's corner ks / bs = 1e301 rad/s lies beyond any band.
+  expectBadInput("analyze --actuator sea-physical --bs 1e-300", {"bs = 1e-300", "corner", "or bs = 0"});
+  EXPECT_EQ(vmc("analyze --json --actuator sea-physical --bs 1e-11").exit_code, 0);
 }
 
 TEST(Issue9Case11, ConfigAndBaseValuesNameTheirKey) {

@@ -6,7 +6,8 @@
 // Every run must: end by exiting (no signal, no timeout, no sanitizer report); exit 0, 1, 2 or 3;
 // exit 2 for every input built to be malformed; on exit 2 print exactly one line on stderr,
 // nothing on stdout, and leave its folder empty (no output folder, CSV, journal or staging folder);
-// print valid JSON where --json was asked and it did not exit 2.
+// print valid JSON where --json was asked (exit 0 always; a failure may print nothing, never a
+// partial object).
 //
 // The run's seed is printed; VMC_FUZZ_SEED=N replays it, VMC_FUZZ_TIMEOUT=S sets the per-run
 // timeout (default 120 s: generous for a sanitizer build on 2 loaded cores).
@@ -152,7 +153,9 @@ std::string check(const FuzzCase& c, const fs::path& root, size_t index) {
   else if (r.exit_code == 2 && !fs::is_empty(work)) {
     problem = "exit 2 left files behind:";
     for (const auto& e : fs::directory_iterator(work)) problem += " " + e.path().filename().string();
-  } else if (c.json && r.exit_code != 2) {
+  } else if (c.json && (r.exit_code == 0 || !r.out.empty())) {
+    // Exit 0 must print the JSON; a failure (analyze: exit 1 "failed", tune: no feasible point)
+    // may print nothing, but never a partial object.
     try {
       (void)nlohmann::json::parse(r.out);
     } catch (const std::exception& e) {
