@@ -11,9 +11,10 @@ endif()
 # CMAKE_BUILD_TYPE=Sanitize (scripts/sanitize.sh, CI): AddressSanitizer + UndefinedBehaviorSanitizer
 # at -O1 without debug info (fast to build, still fast to run), asserts on, every UB report fatal.
 set(VMC_SANITIZE_FLAGS "-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined")
-set(CMAKE_CXX_FLAGS_SANITIZE "-O1 ${VMC_SANITIZE_FLAGS}" CACHE STRING "C++ flags of the Sanitize build type")
-set(CMAKE_EXE_LINKER_FLAGS_SANITIZE "-fsanitize=address,undefined" CACHE STRING "")
-set(CMAKE_SHARED_LINKER_FLAGS_SANITIZE "-fsanitize=address,undefined" CACHE STRING "")
+# Plain variables: project() has already created empty cache entries for the build type's flags.
+set(CMAKE_CXX_FLAGS_SANITIZE "-O1 ${VMC_SANITIZE_FLAGS}")
+set(CMAKE_EXE_LINKER_FLAGS_SANITIZE "-fsanitize=address,undefined")
+set(CMAKE_SHARED_LINKER_FLAGS_SANITIZE "-fsanitize=address,undefined")
 
 option(VMC_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(VMC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
