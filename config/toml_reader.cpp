@@ -61,18 +61,6 @@ double parseNumber(const std::string& field, const std::string& text) {
   return v;
 }
 
-int64_t parseInteger(const std::string& field, const std::string& text, int64_t lo, int64_t hi) {
-  const char* begin = text.c_str();
-  char* end = nullptr;
-  errno = 0;
-  const long long v = std::strtoll(begin, &end, 10);
-  const bool whole = !text.empty() && end == begin + text.size() && !std::isspace(static_cast<unsigned char>(text[0]));
-  if (!whole) throw ParameterError(field, quoted(text) + " is not an integer");
-  const std::string range = "must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
-  if (errno == ERANGE || v < lo || v > hi) throw ParameterError(field, quoted(text), range);
-  return v;
-}
-
 toml::table parseTomlFile(const std::string& path, const std::string& what) {
   try {
     return toml::parse_file(path);

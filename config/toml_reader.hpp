@@ -41,8 +41,6 @@ void requireInRange(const std::string& field, double value, const NumberRange& r
 /// A number typed by the user (a flag's value): the whole text must be a number, else
 /// ParameterError "FIELD: 'TEXT' is not a number". "nan" and "inf" parse (ranges reject them).
 double parseNumber(const std::string& field, const std::string& text);
-/// An integer typed by the user, range-checked before narrowing.
-int64_t parseInteger(const std::string& field, const std::string& text, int64_t lo, int64_t hi);
 
 /// Parses a TOML file; a syntax error names the file, line and column. what names the file's
 /// role ("config", "sweep spec", "tune spec").
