@@ -213,6 +213,14 @@ ActuatorModel buildActuator(const ProblemConfig& c) {
   p.spring_damping_n_s_per_m = c["bs"];
   if (!std::isnan(c["kp"])) p.compensator_kp = c["kp"];
   if (!std::isnan(c["kd"])) p.compensator_kd_s = c["kd"];
+  // Likewise the compensator 1 + K_c(s) = (1 + K_p) + K_d s has its zero at (1 + K_p) / K_d: a
+  // K_d of 1e-300 put it at 5e300 rad/s. Derived K_p and K_d keep it at w_n / (2 zeta_n) <= 5e11;
+  // a given K_p with a derived K_d may not.
+  const double one_plus_kp = 1.0 + p.compensator_kp;
+  if (p.compensator_kd_s > 0.0 && !(one_plus_kp / p.compensator_kd_s <= kMaxCornerRadS))
+    throw ParameterError(std::isnan(c["kd"]) ? "kd (derived: 2 zn wn mm / ks)" : "kd", formatNumber(p.compensator_kd_s),
+                         "the compensator's corner (1 + kp) / kd = " + formatNumber(one_plus_kp / p.compensator_kd_s) +
+                             " rad/s must be <= " + formatNumber(kMaxCornerRadS) + " (or kd = 0)");
   return seaPhysical(p);
 }
 }  // namespace

@@ -153,10 +153,15 @@ TEST(Issue9Case11, OutOfRangeMagnitudesAreExitTwoWithTheRange) {
   expectBadInput("analyze --ks 1e999", {"--ks", "overflows"});
   // In range one by one, but the derived compensator 1 + K_p = mm wn^2 / ks = 9e-19 would round to 0.
   expectBadInput("analyze --actuator sea-physical --ks 1e12 --mm 1e-9", {"mm, wn, ks", "1 + K_p", "or give kp"});
-  EXPECT_EQ(vmc("analyze --json --actuator sea-physical --ks 1e12 --mm 1e-9 --kp 1").exit_code, 0);
+  EXPECT_EQ(vmc("analyze --json --actuator sea-physical --ks 1e12 --mm 1e-9 --kp 1 --kd 1e-3").exit_code, 0);
+  // With kp given, the derived kd = 2 zn wn mm / ks = 4e-20 puts the compensator's zero at 5e19 rad/s.
+  expectBadInput("analyze --actuator sea-physical --ks 1e12 --mm 1e-9 --kp 1", {"kd (derived", "corner"});
   // A spring damping so small that the spring's corner ks / bs = 1e301 rad/s lies beyond any band.
   expectBadInput("analyze --actuator sea-physical --bs 1e-300", {"bs = 1e-300", "corner", "or bs = 0"});
   EXPECT_EQ(vmc("analyze --json --actuator sea-physical --bs 1e-11").exit_code, 0);
+  // The same for the compensator's zero (1 + kp) / kd (found by the sanitizer harness's fuzzing).
+  expectBadInput("analyze --actuator sea-physical --kp 4 --kd 1e-300", {"kd = 1e-300", "corner", "or kd = 0"});
+  EXPECT_EQ(vmc("analyze --json --actuator sea-physical --kp 4 --kd 5e-12").exit_code, 0);
 }
 
 TEST(Issue9Case11, ConfigAndBaseValuesNameTheirKey) {
