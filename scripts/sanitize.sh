@@ -13,4 +13,11 @@ cmake --build build-sanitize -j "$(nproc)"
 export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=0:strict_string_checks=1:check_initialization_order=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$PWD/scripts/lsan-suppressions.txt:print_suppressions=0"
-ctest --test-dir build-sanitize --output-on-failure -j "$(nproc)"
+# OpenMPI's ranks leak at exit from plugins it has already unloaded: LeakSanitizer reports those
+# frames as "<unknown module>", which no suppression can name (measured: 116 kB in 3343
+# allocations per rank, none with a vmc frame). The one test that starts ranks therefore runs with
+# ASan and UBSan on but leak detection off; every other test keeps leak detection.
+mpi_test="SweepCommand.TwoThreadsAndTwoMpiRanksWriteIdenticalFiles"
+ctest --test-dir build-sanitize --output-on-failure -j "$(nproc)" -E "^${mpi_test}\$"
+ASAN_OPTIONS="${ASAN_OPTIONS/detect_leaks=1/detect_leaks=0}" \
+  ctest --test-dir build-sanitize --output-on-failure -R "^${mpi_test}\$"
