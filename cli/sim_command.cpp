@@ -9,6 +9,7 @@
 
 #include "cli/report_command.hpp"
 #include "io/checked_write.hpp"
+#include "config/toml_reader.hpp"
 #include "models/parameter_error.hpp"
 #include "reports/progress_bar.hpp"
 #include "reports/run_metadata.hpp"
@@ -39,11 +40,11 @@ std::pair<std::string, double> parseSet(const std::string& text) {
 }
 
 /// An optional positive number within [lo, hi]; 0 (not given) stays 0.
-double positiveOption(const std::string& flag, const std::optional<double>& value, const std::string& unit, double lo, double hi) {
+/// An optional number in its range (config/toml_reader's check and message); not given: 0, the
+/// scenario's or engine's own default.
+double optionInRange(const std::string& flag, const std::optional<double>& value, const NumberRange& range) {
   if (!value) return 0.0;
-  if (!(*value > 0.0 && *value >= lo && *value <= hi))
-    throw ParameterError(flag, *value, "must be a number in (0, " + std::to_string(hi) + "] (" + unit + ")" +
-                                           (lo > 0.0 ? ", at least " + std::to_string(lo) : ""));
+  requireInRange(flag, *value, range);
   return *value;
 }
 
@@ -126,13 +127,15 @@ int SimCommand::run() {
   }
   if (scenario_.empty()) throw ParameterError("scenario", "is required (one of the names in vmc sim --list)");
   const Scenario& scenario = findScenario(scenario_);
+  // CLI11's PositiveNumber lets nan and inf through (0 means "not given": the scenario's own).
+  if (t_end_ != 0.0) requireInRange("--t-end", t_end_, {0.0, 86400.0, true, false, false, "s"});
   ScenarioRunOptions options;
   options.t_end_s = t_end_;
   options.actuator = actuator_;
-  options.relative_tolerance = positiveOption("--rtol", rtol_, "relative tolerance", 1e-14, 1.0);
-  options.absolute_tolerance = positiveOption("--atol", atol_, "absolute tolerance", 1e-300, 1.0);
-  options.mujoco_timestep_s = positiveOption("--timestep", timestep_, "s", 1e-7, 0.001);
-  options.max_wall_s = positiveOption("--max-wall", max_wall_, "s", 0.0, 1e9);
+  options.relative_tolerance = optionInRange("--rtol", rtol_, {1e-14, 0.1, false, false, false, ""});
+  options.absolute_tolerance = optionInRange("--atol", atol_, {1e-300, 1.0, false, false, false, ""});
+  options.mujoco_timestep_s = optionInRange("--timestep", timestep_, {1e-7, 0.001, false, false, false, "s"});
+  options.max_wall_s = optionInRange("--max-wall", max_wall_, {0.0, 1e9, true, false, false, "s"});
   options.max_steps = countOption("--max-steps", max_steps_);
   options.max_total_steps = countOption("--max-total-steps", max_total_steps_);
   options.integrator = integrator_;

@@ -8,6 +8,7 @@
 
 #include <unistd.h>
 
+#include "cli/jobs_option.hpp"
 #include "io/file_lock.hpp"
 #include "models/parameter_error.hpp"
 #include "cli/report_command.hpp"
@@ -22,13 +23,19 @@ namespace vmc::cli {
 SweepCommand::SweepCommand(CLI::App& parent) {
   app_ = parent.add_subcommand(
       "sweep",
-      "Evaluate vmc analyze quantities over a grid, list or Latin-hypercube of parameters (a TOML spec, see "
+      std::string("Evaluate vmc analyze quantities over a grid, list or Latin-hypercube of parameters (a TOML spec, see "
       "configs/sweep-*.toml). Threads with -j; ranks with `mpirun -np K vmc sweep SPEC`: the CSV is the same "
-      "whatever the partition. A killed sweep continues with --resume.");
+      "whatever the partition. A killed sweep continues with --resume. Limits: at most ") +
+      std::to_string(kMaxSweepPoints) + " points (each parameter's count, samples, and their product; --allow-large: " +
+      std::to_string(kMaxSweepPointsAllowLarge) + ").");
   app_->add_option("spec", spec_path_, "sweep spec (TOML)")->required()->check(CLI::ExistingFile);
   app_->add_option("--out", out_csv_, "result CSV (default: SPEC's name with .csv, in the current folder)");
-  app_->add_option("-j,--jobs", threads_, "worker threads per process (default: all cores)");
+  jobs_option_ = app_->add_option("-j,--jobs", threads_, "worker threads per process, 1 to " + std::to_string(kMaxThreads) + " (default: all cores)");
   app_->add_flag("--resume", resume_, "finish an interrupted sweep from its journals (refused if the spec changed)");
+  app_->add_flag("--allow-large", allow_large_,
+                 "allow up to " + std::to_string(kMaxSweepPointsAllowLarge) + " points (default limit " +
+                     std::to_string(kMaxSweepPoints) + "; each parameter's count and samples are at most " +
+                     std::to_string(kMaxSweepPoints) + ")");
   app_->add_option("--plots", plots_dir_, "write maps of every output over the first two parameters to this folder");
   app_->add_option("--report", report_, "write one self-contained HTML page of this sweep (see vmc report)");
 }
@@ -56,7 +63,8 @@ int SweepCommand::run() {
   const ProcessGroup group;
   if (ProcessGroup::launchedWithoutSupport())
     throw ParameterError("mpirun", "this vmc was built without MPI: every rank would compute every point");
-  const SweepSpec spec = SweepSpec::load(spec_path_);
+  const int threads = threadCount(jobs_option_, threads_);
+  const SweepSpec spec = SweepSpec::load(spec_path_, allow_large_);
   if (app_->count("--plots") && (spec.parameters.size() < 2 || spec.parameters.front().kind == GridKind::LatinHypercube))
     throw ParameterError("plots", "maps need a grid or list sweep of at least two parameters");
   const bool out_given = app_->count("--out") > 0;
@@ -82,7 +90,7 @@ int SweepCommand::run() {
   SweepOptions options;
   options.out_csv = csv.absolute;
   options.shown = csv.shown;
-  options.threads = threads_ > 0 ? threads_ : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  options.threads = threads;
   options.resume = resume_;
   options.progress = isatty(STDERR_FILENO);
   SweepSummary s;

@@ -556,13 +556,12 @@ TEST(NothingToDraw, IdealAndBandLimitedActuatorsPlotWithoutError) {
     for (const char* image : {"actuator_bode.png", "actuator_bode.svg", "small_gain.png", "pole_zero.png"})
       EXPECT_GT(fs::file_size(dir / actuator / image), 0u) << actuator << " " << image;
   }
-  // |T| ~ 1e-324 (subnormal): gnuplot's log-range arithmetic underflows on such values; every
-  // figure is still drawn (series with nothing drawable left out) instead of 6 lines of gnuplot.
+  // Issue 9 case 13: `--wv=4.9e-324 --out tiny` used to end in 6 lines of gnuplot (|T| ~ 1e-324 on a
+  // log axis). Such a magnitude is now outside --wv's documented range: one line, exit 2, no folder.
   const CommandResult tiny = vmc("analyze --wv=4.9e-324 --out " + (dir / "tiny").string());
-  EXPECT_EQ(tiny.exit_code, 0) << tiny.err;
+  EXPECT_EQ(tiny.exit_code, 2) << tiny.err;
   EXPECT_EQ(lines(tiny.err), 1) << tiny.err;
-  for (const char* image : {"small_gain.png", "closed_loop_bode.png", "passivity_phase.png", "composite.png"})
-    EXPECT_GT(fs::file_size(dir / "tiny" / image), 0u) << image;
+  EXPECT_FALSE(fs::exists(dir / "tiny"));
 }
 
 TEST(NothingToDraw, ASweepMapColumnWithNoValueIsSkippedWithOneNote) {

@@ -17,7 +17,7 @@
 #include "plot_test_support.hpp"
 
 #include "analysis/realisability/closed_loop.hpp"
-#include "models/linear/problem_config.hpp"
+#include "config/problem_config.hpp"
 
 namespace vmc {
 namespace {

@@ -53,7 +53,9 @@ TEST(Tune, LargestWvKeepingClPrimePassive) {
   EXPECT_LE(r.evaluations, 2 * 200);
   // The history is the best feasible objective so far: never decreasing when maximising.
   for (size_t k = 1; k < r.history.size(); ++k)
-    if (!std::isnan(r.history[k - 1].second)) EXPECT_GE(r.history[k].second, r.history[k - 1].second);
+    if (!std::isnan(r.history[k - 1].second)) {
+      EXPECT_GE(r.history[k].second, r.history[k - 1].second);
+    }
 }
 
 TEST(Tune, OtherAlgorithmsAgree) {
