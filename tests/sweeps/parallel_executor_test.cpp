@@ -1,6 +1,7 @@
 #include "sweeps/parallel_executor.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <mutex>
 #include <set>
 #include <stdexcept>
@@ -33,6 +34,9 @@ TEST(ParallelExecutor, RethrowsTheFirstFailureAfterEveryThreadStopped) {
                            [&](size_t k) {
                              ++ran;
                              if (k == 3) throw std::runtime_error("task 3 failed");
+                             // Slow enough that the failure stops the others long before the
+                             // last task (trivial tasks let one thread finish all 1000 first).
+                             if (k > 3) std::this_thread::sleep_for(std::chrono::milliseconds(1));
                            }),
                std::runtime_error);
   EXPECT_LT(ran.load(), 1000);  // the remaining tasks were not started
