@@ -242,3 +242,41 @@ BENCHMARK(BM_ModelSharedWithFreshData)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ScenarioBuildPerSweepPoint)->Unit(benchmark::kMillisecond);
 
 }  // namespace
+
+namespace {
+
+// trot-omni (Zhang 2016 section 6.1) on both engines in one run, so that the ratio is measured on
+// one machine state: the default engine (CVODE, our contact, 1 kHz sampled controller) and MuJoCo's
+// own Euler stepping at 1 ms with its contacts, the same MJCF model and the same controller. The
+// first 10 s with 2.5 s segments: in place, forward, left, yaw.
+// Counters: wall time per simulated second of each engine, their ratio, and real-time factors.
+// Run: build/benchmarks/vmc_benchmarks --benchmark_filter=TrotOmni
+void BM_TrotOmniCvodeAgainstMujoco(benchmark::State& state) {
+  const double t_end_s = 10.0;
+  double wall[2] = {0.0, 0.0}, steps[2] = {0.0, 0.0};
+  const vmc::SimulationEngine engines[2] = {vmc::SimulationEngine::kCvode, vmc::SimulationEngine::kMujoco};
+  for (auto _ : state) {
+    for (int e = 0; e < 2; ++e) {
+      vmc::ScenarioRunOptions o;
+      o.t_end_s = t_end_s;
+      o.engine = engines[e];
+      o.overrides = {{"segment_duration", 2.5}, {"settle", 1.0}};
+      const vmc::ScenarioRun run = vmc::runScenario(vmc::findScenario("trot-omni"), o);
+      if (!run.sim.complete || !run.sim.stop_reason.empty())
+        state.SkipWithError((run.sim.failure + run.sim.stop_reason).c_str());
+      wall[e] += run.sim.wall_s;
+      steps[e] += run.sim.stats.steps;
+    }
+  }
+  const double sim = static_cast<double>(state.iterations()) * t_end_s;
+  state.counters["cvode_wall_per_sim_s"] = wall[0] / sim;
+  state.counters["mujoco_wall_per_sim_s"] = wall[1] / sim;
+  state.counters["cvode_over_mujoco"] = wall[0] / wall[1];
+  state.counters["cvode_real_time_factor"] = sim / wall[0];
+  state.counters["mujoco_real_time_factor"] = sim / wall[1];
+  state.counters["cvode_steps_per_sim_s"] = steps[0] / sim;
+}
+
+BENCHMARK(BM_TrotOmniCvodeAgainstMujoco)->Unit(benchmark::kSecond)->Iterations(1);
+
+}  // namespace

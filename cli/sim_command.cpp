@@ -11,6 +11,7 @@
 #include "io/checked_write.hpp"
 #include "config/toml_reader.hpp"
 #include "models/parameter_error.hpp"
+#include "reports/json_numbers.hpp"
 #include "reports/progress_bar.hpp"
 #include "reports/run_metadata.hpp"
 #include "reports/simulation_report.hpp"
@@ -112,6 +113,9 @@ SimCommand::SimCommand(CLI::App& parent) {
   app_->add_option("--ground-step", ground_steps_, "a step in the ground at X m rising H m, as X:H (repeatable; H < 0 steps down)");
   app_->add_option("--set", sets_, "scenario parameter NAME=VALUE (repeatable; see --list)");
   app_->add_option("--report", report_, "write one self-contained HTML page of this run (see vmc report)");
+  app_->add_flag("--search", search_, "after the run, bisect the scenario's search parameter for the boundary between "
+                                      "passing and failing (see --list: trot-impact's impulse, trot-speed's speed, "
+                                      "trot-omni's actuator bandwidth); sequential runs, each with a progress line");
 }
 
 int SimCommand::run() {
@@ -121,6 +125,10 @@ int SimCommand::run() {
       text << sc->name() << ": " << sc->summary() << "\n";
       for (const auto& [name, p] : sc->parameters())
         text << "    " << name << " = " << p.value << " " << p.unit << "  (" << p.doc << ")\n";
+      if (const auto s = sc->search())
+        text << "    --search: " << s->result << " = the boundary of " << s->parameter << " between " << s->passing
+             << " (passes) and " << s->failing << " (fails), to " << s->tolerance
+             << (s->actuator.empty() ? "" : ", " + s->actuator + " actuators") << ": " << s->doc << "\n";
     }
     writeStdout(text.str());
     return 0;
@@ -163,6 +171,9 @@ int SimCommand::run() {
     options.ground = ground;
   }
   const ScenarioParameters parameters = withOverrides(scenario.parameters(), options.overrides);  // validated before any work
+  const std::optional<ScenarioSearch> search = search_ ? scenario.search() : std::nullopt;
+  if (search_ && !search) throw ParameterError("--search", "scenario " + scenario_ + " has no search (see vmc sim --list)");
+  if (search_ && engine_ == "both") throw ParameterError("--search", "runs on one engine: give --engine cvode or mujoco");
   if (app_->count("--report")) checkReportTarget("--report", report_);
   std::optional<OutputDirectory> out = openOutput(out_dir_);  // refuse a bad --out before simulating
   std::optional<OutputDirectory> scratch = openReportScratch(report_, out.has_value(), "sim");
@@ -186,11 +197,23 @@ int SimCommand::run() {
     second = runOn(SimulationEngine::kMujoco, "mujoco");
     j["comparison"] = engineComparisonJson(run, *second);
   }
+  if (search) {
+    ScenarioRunOptions o = options;
+    o.engine = engine_ == "mujoco" ? SimulationEngine::kMujoco : SimulationEngine::kCvode;
+    std::cerr << "vmc sim " << scenario_ << " --search: " << search->parameter << " from " << search->passing << " (passes) toward "
+              << search->failing << " (fails), to " << search->tolerance << "\n";
+    const SearchResult found = runSearch(scenario, o, *search, [&](const SearchEvaluation& e) {
+      std::cerr << "  " << search->parameter << " = " << e.value << ": " << (e.pass ? "PASS" : "FAIL  " + e.why) << "\n";
+    });
+    j["search"] = searchJson(found);
+    j["metrics"][search->result] = jsonNumber(found.boundary);
+  }
   std::ostringstream text;
   if (json_) text << j.dump() << "\n";
   else {
     printSimulationSummary(text, run, context);
     if (second) printEngineComparison(text, run, *second);
+    if (j.contains("search")) printSearch(text, j["search"]);
   }
   writeStdout(text.str());
   if (!run.sim.complete) std::cerr << "vmc sim: " << run.sim.failure << "\n";

@@ -21,7 +21,7 @@ class SimCommand : public Command {
   double t_end_ = 0.0;
   std::optional<double> rtol_, atol_, timestep_, max_wall_;
   std::optional<long> max_steps_, max_total_steps_;
-  bool json_ = false, list_ = false;
+  bool json_ = false, list_ = false, search_ = false;
 };
 
 }  // namespace vmc::cli

@@ -71,12 +71,16 @@ void checkTraceShape(const TraceTable& trace) {
 
 void checkFigure(const TraceTable& trace, const TraceFigureSpec& spec) {
   if (spec.name.empty()) throw std::invalid_argument("simulation plots: a figure has no name");
+  requireColumn(trace, spec.x_column, spec.name);
   if (spec.columns < 1) throw std::invalid_argument("figure '" + spec.name + "': columns must be at least 1");
   bool any = false;
   for (const TracePanel& p : spec.panels)
     for (const TraceSeries& s : p.series) requireColumn(trace, s.column, spec.name), any = true;
   if (!any) throw std::invalid_argument("figure '" + spec.name + "': no series to plot");
 }
+
+/// The column suffix of a stick figure's vertical axis: z seen from the side, y from above.
+std::string verticalSuffix(const StickFigureSpec& spec) { return spec.top_view ? "_y_m" : "_z_m"; }
 
 void checkStick(const TraceTable& trace, const StickFigureSpec& spec) {
   if (spec.name.empty()) throw std::invalid_argument("simulation plots: a stick figure has no name");
@@ -85,12 +89,13 @@ void checkStick(const TraceTable& trace, const StickFigureSpec& spec) {
   if (spec.chains.empty()) throw std::invalid_argument("stick figure '" + spec.name + "': no chains to draw");
   auto requirePoint = [&](const std::string& p) {
     requireColumn(trace, p + "_x_m", spec.name);
-    requireColumn(trace, p + "_z_m", spec.name);
+    requireColumn(trace, p + verticalSuffix(spec), spec.name);
   };
   for (const StickChain& c : spec.chains)
     for (const std::string& p : c.points) requirePoint(p);
   for (const std::string& p : spec.traced_paths) requirePoint(p);
   if (!spec.ground_column_or_empty.empty()) {
+    if (spec.top_view) throw std::invalid_argument("stick figure '" + spec.name + "': a top view has no ground column");
     requireColumn(trace, spec.ground_column_or_empty, spec.name);
     if (spec.traced_paths.empty())
       throw std::invalid_argument("stick figure '" + spec.name + "': a ground column needs a traced point to stand under");
@@ -129,16 +134,16 @@ size_t firstRowAt(const std::vector<double>& t, double t_from_s) {
 void writeSeriesBlocks(const OutputDirectory& out, const std::string& file, const TraceTable& trace,
                        const TraceFigureSpec& spec, double t_from_s, size_t max_points) {
   std::ostringstream f;
-  const std::vector<double> t_all = trace.values(kTime);
-  const size_t first = firstRowAt(t_all, t_from_s);
-  const std::vector<double> t(t_all.begin() + first, t_all.end());
+  const std::vector<double> t_all = trace.values(kTime), x_all = trace.values(spec.x_column);
+  const size_t first = firstRowAt(t_all, t_from_s);  // the window is in time whatever the x axis is
+  const std::vector<double> x(x_all.begin() + first, x_all.end());
   for (const TracePanel& p : spec.panels)
     for (const TraceSeries& s : p.series) {
       std::vector<double> y = trace.values(s.column);
       if (s.mean_window_s > 0.0) y = movingMean(t_all, y, s.mean_window_s);
       y.erase(y.begin(), y.begin() + first);
-      f << "# " << kTime << "," << s.column << (s.mean_window_s > 0.0 ? " (moving mean over " + number(s.mean_window_s) + " s)" : "") << "\n";
-      for (size_t i : plotRowIndices(y, max_points)) f << number(t[i]) << "," << number(y[i]) << "\n";
+      f << "# " << spec.x_column << "," << s.column << (s.mean_window_s > 0.0 ? " (moving mean over " + number(s.mean_window_s) + " s)" : "") << "\n";
+      for (size_t i : plotRowIndices(y, max_points)) f << number(x[i]) << "," << number(y[i]) << "\n";
       f << "\n\n";
     }
   out.writeFile(file, f.str());
@@ -197,8 +202,8 @@ struct GridView {
   double line_width = 1.5;
 };
 
-std::string panelScript(const TraceTable& trace, const TracePanel& p, bool time_label, const std::string& file, size_t& block,
-                        const std::string& t_range, const GridView& view) {
+std::string panelScript(const TraceTable& trace, const TracePanel& p, const std::string& x_label_or_empty, const std::string& file,
+                        size_t& block, const std::string& t_range, const GridView& view) {
   if (p.series.empty()) return "set multiplot next\n";
   const ClippedRange clip = transientClip(trace, p, view.t_from_s);
   std::string title = p.title;
@@ -211,7 +216,7 @@ std::string panelScript(const TraceTable& trace, const TracePanel& p, bool time_
     }() + " at t = " + number(std::round(clip.peak_t_s * 1000.0) / 1000.0) + " s)";
   std::ostringstream g;
   g << "set title " << quoted(title) << "\nset ylabel " << quoted(p.ylabel) << "\n"
-    << (time_label ? "set xlabel \"t (s)\"\n" : "unset xlabel\n") << "set xrange " << t_range << "\n";
+    << (x_label_or_empty.empty() ? "unset xlabel\n" : "set xlabel " + quoted(x_label_or_empty) + "\n") << "set xrange " << t_range << "\n";
   const bool only_state = std::all_of(p.series.begin(), p.series.end(), [](const TraceSeries& s) { return s.column == "state"; });
   if (!p.state_names.empty()) {
     // Named states as the tic labels: "double support", not "1".
@@ -263,9 +268,14 @@ Figure traceFigure(const OutputDirectory& out, const TraceTable& trace, const Tr
                    const std::string& name, const std::string& title, const GridView& view) {
   const std::string file = name + ".dat";
   writeSeriesBlocks(out, file, trace, spec, view.t_from_s, view.max_points);
-  const int rows = gridRows(spec), t = trace.column(kTime);
-  const double t_from = std::max(view.t_from_s, trace.rows.front()[t]);
-  const std::string t_range = "[" + number(t_from) + ":" + number(trace.rows.back()[t]) + "]";
+  const int rows = gridRows(spec);
+  // The x range: the window's times, or the range of the x column over those rows (a distance).
+  const std::vector<double> t = trace.values(kTime), x = trace.values(spec.x_column);
+  double x_lo = HUGE_VAL, x_hi = -HUGE_VAL;
+  for (size_t i = firstRowAt(t, view.t_from_s); i < x.size(); ++i)
+    if (std::isfinite(x[i])) x_lo = std::min(x_lo, x[i]), x_hi = std::max(x_hi, x[i]);
+  if (!(x_hi > x_lo)) x_lo = (std::isfinite(x_lo) ? x_lo : 0.0) - 0.5, x_hi = x_lo + 1.0;
+  const std::string t_range = "[" + number(x_lo) + ":" + number(x_hi) + "]";
   const int width = std::max(1000, 420 * spec.columns), height = 235 * rows + 45;
   // Fixed margins and spacing keep the panels of one column aligned whatever their tic labels are;
   // in pixels, so that the y labels are never clipped (state names need more).
@@ -280,7 +290,7 @@ Figure traceFigure(const OutputDirectory& out, const TraceTable& trace, const Tr
   const std::vector<bool> lowest = lowestInColumn(spec);
   size_t block = 0;
   for (size_t i = 0; i < spec.panels.size(); ++i)
-    g << panelScript(trace, spec.panels[i], lowest[i], file, block, t_range, view);
+    g << panelScript(trace, spec.panels[i], lowest[i] ? spec.x_label : "", file, block, t_range, view);
   g << "unset multiplot\n";
   Figure f{name, {}, g.str()};
   f.width_px = width;
@@ -337,11 +347,11 @@ void writeSnapshots(const OutputDirectory& out, const std::string& file, const T
   const std::vector<double> t = trace.values(kTime);
   const std::vector<size_t> rows = snapshotRows(t, spec.snapshot_period_s);
   for (const StickChain& c : spec.chains) {
-    f << "# chain " << chainLabel(c) << ": x_m,z_m\n";
+    f << "# chain " << chainLabel(c) << ": x_m," << verticalSuffix(spec).substr(1) << "\n";
     for (size_t k = 0; k < rows.size(); ++k) {
       f << "# snapshot " << k << " t_s=" << number(t[rows[k]]) << "\n";
       for (const std::string& p : c.points) {
-        const double x = trace.rows[rows[k]][trace.column(p + "_x_m")], z = trace.rows[rows[k]][trace.column(p + "_z_m")];
+        const double x = trace.rows[rows[k]][trace.column(p + "_x_m")], z = trace.rows[rows[k]][trace.column(p + verticalSuffix(spec))];
         extent.add(x, z);
         f << number(x) << "," << number(z) << "\n";
       }
@@ -364,8 +374,8 @@ void writePaths(const OutputDirectory& out, const std::string& file, const Trace
                 const StickFigureSpec& spec, Extent& extent) {
   std::ostringstream f;
   for (const std::string& p : spec.traced_paths) {
-    const std::vector<double> x = trace.values(p + "_x_m"), z = trace.values(p + "_z_m");
-    f << "# path of " << p << ": x_m,z_m\n";
+    const std::vector<double> x = trace.values(p + "_x_m"), z = trace.values(p + verticalSuffix(spec));
+    f << "# path of " << p << ": x_m," << verticalSuffix(spec).substr(1) << "\n";
     for (size_t i : pathRows(x, z)) extent.add(x[i], z[i]), f << number(x[i]) << "," << number(z[i]) << "\n";
     f << "\n\n";
   }
@@ -384,7 +394,9 @@ std::string stickPlotCommand(const StickFigureSpec& spec, const std::string& sna
   for (size_t i = 0; i < spec.traced_paths.size(); ++i)
     items.push_back(quoted(paths) + " index " + std::to_string(i) + " using 1:2 with lines lw 1 lc rgb '" +
                     colour(i + 3) + "' title " + quoted("path of " + spec.traced_paths[i]));
-  if (spec.ground_column_or_empty.empty())
+  if (spec.top_view) {
+    // Seen from above there is no ground line to draw.
+  } else if (spec.ground_column_or_empty.empty())
     items.push_back("0 with lines lw 2 lc rgb '#606060' title \"ground (z = 0)\"");
   else
     items.push_back(quoted(paths) + " index " + std::to_string(spec.traced_paths.size()) +
@@ -402,14 +414,14 @@ Figure stickFigure(const OutputDirectory& out, const TraceTable& trace, const St
   Extent e;
   writeSnapshots(out, snapshots, trace, spec, e);
   writePaths(out, paths, trace, spec, e);
-  if (spec.ground_column_or_empty.empty()) e.z_lo = std::min(e.z_lo, 0.0);  // keeps flat ground in view
+  if (!spec.top_view && spec.ground_column_or_empty.empty()) e.z_lo = std::min(e.z_lo, 0.0);  // keeps flat ground in view
   if (!(e.x_hi > e.x_lo)) e.x_lo -= 0.5, e.x_hi += 0.5;
   if (!(e.z_hi > e.z_lo)) e.z_lo -= 0.5, e.z_hi += 0.5;
   const double x_pad = 0.03 * (e.x_hi - e.x_lo), z_pad = 0.1 * (e.z_hi - e.z_lo);
   std::ostringstream g;
   g << "set title " << quoted(spec.name + ": the robot every " + number(spec.snapshot_period_s) + " s, with the paths of " +
                               (spec.traced_paths.empty() ? std::string("no points") : "the traced points"))
-    << " font ',12'\nset xlabel \"x (m)\"\nset ylabel \"z (m)\"\n"
+    << " font ',12'\nset xlabel \"x (m)\"\nset ylabel " << (spec.top_view ? "\"y (m)\"" : "\"z (m)\"") << "\n"
     << "set size ratio -1\n"  // equal scales in x and z: the robot is drawn undistorted
     << "set xrange [" << number(e.x_lo - x_pad) << ":" << number(e.x_hi + x_pad) << "]\n"
     << "set yrange [" << number(e.z_lo - z_pad) << ":" << number(e.z_hi + z_pad) << "]\n"

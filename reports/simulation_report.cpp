@@ -17,6 +17,15 @@ nlohmann::json simulationJson(const ScenarioRun& run, const SimulationReportCont
   nlohmann::json metrics = nlohmann::json::object();
   for (const auto& [name, value] : run.evaluation.metrics) metrics[name] = jsonNumber(value);
   if (metrics.contains("steps") && metrics["steps"].is_number()) metrics["steps"] = static_cast<long>(metrics["steps"].get<double>());
+  for (const auto& [name, value] : run.evaluation.flags) metrics[name] = value;
+  if (!run.evaluation.segments.empty()) {
+    nlohmann::json segments = nlohmann::json::array();
+    auto triple = [](const Eigen::Vector3d& v) { return nlohmann::json::array({jsonNumber(v(0)), jsonNumber(v(1)), jsonNumber(v(2))}); };
+    for (const SegmentSummary& g : run.evaluation.segments)
+      segments.push_back({{"name", g.name}, {"t0", g.t0_s}, {"t1", g.t1_s}, {"command", triple(g.command)},
+                          {"mean", triple(g.mean)}, {"rms_error", triple(g.rms_error)}});
+    metrics["segments"] = segments;
+  }
   const IntegratorStats& s = run.sim.stats;
   nlohmann::json audit = energyAuditJson(run.sim.trace);
   long touchdowns = 0;
@@ -70,6 +79,14 @@ void printSimulationSummary(std::ostream& out, const ScenarioRun& run, const Sim
         << "  " << std::setw(12) << std::setprecision(5) << c.value << "  (" << c.limit << ")\n";
   out << "  metrics:";
   for (const auto& [name, value] : run.evaluation.metrics) out << " " << name << "=" << std::setprecision(5) << value;
+  for (const auto& [name, value] : run.evaluation.flags) out << " " << name << "=" << (value ? "yes" : "no");
+  if (!run.evaluation.segments.empty()) {
+    out << "\n  segments (mean over each window; command in brackets):";
+    for (const SegmentSummary& g : run.evaluation.segments)
+      out << "\n    " << std::left << std::setw(20) << g.name << std::right << " t " << std::setprecision(4) << g.t0_s << "-"
+          << g.t1_s << " s: " << std::setprecision(3) << g.mean(0) << " [" << g.command(0) << "], " << g.mean(1) << " ["
+          << g.command(1) << "], " << g.mean(2) << " [" << g.command(2) << "]";
+  }
   out << "\n  cost: " << run.sim.t_reached_s << " s simulated in " << std::setprecision(3) << run.sim.wall_s << " s wall, "
       << run.sim.stats.steps << " integrator steps, " << run.sim.stats.rhs_evals << " dynamics evaluations\n";
 }
@@ -78,6 +95,8 @@ nlohmann::json engineComparisonJson(const ScenarioRun& a, const ScenarioRun& b) 
   nlohmann::json j = nlohmann::json::object();
   for (const auto& [name, value] : a.evaluation.metrics) j[name]["cvode"] = jsonNumber(value);
   for (const auto& [name, value] : b.evaluation.metrics) j[name]["mujoco"] = jsonNumber(value);
+  for (const auto& [name, value] : a.evaluation.flags) j[name]["cvode"] = value;
+  for (const auto& [name, value] : b.evaluation.flags) j[name]["mujoco"] = value;
   j["pass"] = {{"cvode", a.pass}, {"mujoco", b.pass}};
   j["wall_s"] = {{"cvode", a.sim.wall_s}, {"mujoco", b.sim.wall_s}};
   j["sim_s"] = {{"cvode", a.sim.t_reached_s}, {"mujoco", b.sim.t_reached_s}};
@@ -97,6 +116,23 @@ void printEngineComparison(std::ostream& out, const ScenarioRun& a, const Scenar
   out << "  " << std::left << std::setw(26) << "pass" << std::right << std::setw(14) << (a.pass ? "yes" : "no") << std::setw(14)
       << (b.pass ? "yes" : "no") << "\n  " << std::left << std::setw(26) << "wall per simulated s" << std::right << std::setw(14)
       << a.sim.wall_s / std::max(1e-9, a.sim.t_reached_s) << std::setw(14) << b.sim.wall_s / std::max(1e-9, b.sim.t_reached_s) << "\n";
+}
+
+nlohmann::json searchJson(const SearchResult& r) {
+  nlohmann::json evaluations = nlohmann::json::array();
+  for (const SearchEvaluation& e : r.evaluations) evaluations.push_back({{"value", e.value}, {"pass", e.pass}, {"why", e.why}});
+  return {{"parameter", r.search.parameter}, {"result", r.search.result}, {"doc", r.search.doc},
+          {"actuator", r.search.actuator}, {"tolerance", r.search.tolerance}, {"bracketed", r.bracketed},
+          {"boundary", jsonNumber(r.boundary)}, {"failing", jsonNumber(r.failing)}, {"note", r.note},
+          {"evaluations", evaluations}};
+}
+
+void printSearch(std::ostream& out, const nlohmann::json& s) {
+  const auto text = [](const nlohmann::json& v) { return v.is_null() ? std::string("none") : v.dump(); };
+  out << "search: " << s["result"].get<std::string>() << " = " << text(s["boundary"]) << " (" << s["parameter"].get<std::string>()
+      << "; " << (s["bracketed"].get<bool>() ? "fails at " + text(s["failing"]) + ", bracket <= " + s["tolerance"].dump()
+                                              : s["note"].get<std::string>())
+      << "; " << s["evaluations"].size() << " runs)\n  " << s["doc"].get<std::string>() << "\n";
 }
 
 namespace {
@@ -130,9 +166,8 @@ void writeSimulationOutput(const OutputDirectory& out, const ScenarioRun& run, c
   const TraceFigureSpec energy = energyFigureSpec(trace);
   if (!energy.panels.empty()) figures.push_back(energy);
   if (trace.rows.size() >= 2) {
-    // Stick figures first, from the first 8 s; the full trace.csv is written after them.
-    const double stick_window_s = 8.0;
-    if (!run.sticks.empty()) writeSimulationPlots(out, firstSeconds(trace, stick_window_s), {}, run.sticks);
+    // Stick figures first, each over its own window (8 s by default); the full trace.csv is written after them.
+    for (const StickFigureSpec& stick : run.sticks) writeSimulationPlots(out, firstSeconds(trace, stick.window_s), {}, {stick});
     writeSimulationPlots(out, trace, figures, {});
   } else {
     writeCsv(out, "trace.csv", trace.columns, trace.rows);  // too short to plot, still the evidence

@@ -9,6 +9,7 @@
 
 #include "io/output_directory.hpp"
 #include "simulation/scenarios/scenario_runner.hpp"
+#include "simulation/scenarios/scenario_search.hpp"
 
 namespace vmc {
 
@@ -31,8 +32,13 @@ void printEngineComparison(std::ostream& out, const ScenarioRun& cvode, const Sc
 /// out, and the largest |V(t) − V(0) + ∫dissipation| (the audit's residual); null without V_j.
 nlohmann::json energyAuditJson(const TraceTable& trace);
 
-/// trace.csv, the scenario's figures, the energy audit figure, the stick figure (over at most the
-/// first 8 s, so a long walk stays readable), summary.json, and INCOMPLETE when the run failed.
+/// `--search`: {"parameter","result","bracketed","boundary","failing","note","tolerance","actuator",
+/// "evaluations":[{"value","pass","why"}]} (NaN boundaries as null).
+nlohmann::json searchJson(const SearchResult& result);
+void printSearch(std::ostream& out, const nlohmann::json& search);
+
+/// trace.csv, the scenario's figures, the energy audit figure, the stick figures (each over its
+/// window_s, 8 s unless the scenario says otherwise), summary.json, and INCOMPLETE when the run failed.
 /// With a second run (--engine both: MuJoCo's), also trace_mujoco.csv and the overlay `engines`.
 void writeSimulationOutput(const OutputDirectory& out, const ScenarioRun& run, const nlohmann::json& summary,
                            const ScenarioRun* second = nullptr);

@@ -26,15 +26,19 @@ struct TracePanel {
   std::vector<std::pair<int, std::string>> state_names = {};
 };
 
-/// Panels fill the grid row by row, `columns` to a row, all against column "t_s".
+/// Panels fill the grid row by row, `columns` to a row, all against one column: time "t_s" unless
+/// x_column names another (a distance travelled, as Zhang 2016 Figure 9 plots against).
 struct TraceFigureSpec {
   std::string name;   ///< file stem: NAME.gp, NAME.png, NAME.svg, data in NAME.dat
   std::string title;
   int columns = 3;
   std::vector<TracePanel> panels;
+  std::string x_column = "t_s";
+  std::string x_label = "t (s)";
 };
 
-/// A polyline through named points; point P is read from columns "P_x_m" and "P_z_m".
+/// A polyline through named points; point P is read from columns "P_x_m" and "P_z_m" (a top view:
+/// "P_x_m" and "P_y_m").
 struct StickChain {
   std::vector<std::string> points;
   bool dashed = false;  ///< the thesis dots the left leg and draws the right one solid
@@ -47,8 +51,10 @@ struct StickFigureSpec {
   double snapshot_period_s = 0.5;
   std::vector<std::string> traced_paths;  ///< points whose whole path is drawn (feet tips, body centre)
   /// Empty: flat ground at z = 0. Otherwise a column with the ground height (m) beneath the first
-  /// traced point, drawn against that point's x.
+  /// traced point, drawn against that point's x. Side views only.
   std::string ground_column_or_empty;
+  bool top_view = false;  ///< false: side view, x against z with the ground; true: seen from above, x against y
+  double window_s = 8.0;  ///< drawn over the trace's first window_s (a long walk stays readable)
 };
 
 }  // namespace vmc

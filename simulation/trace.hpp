@@ -7,7 +7,7 @@
 //   state                     state-machine state (integer as double)
 //   q_<joint>, qd_<joint>     joint positions and velocities (MuJoCo joint names)
 //   tau_d_<joint>, tau_<joint> desired and applied joint torque (N m or N)
-//   <point>_x_m, <point>_z_m  sagittal-plane positions of named points, for stick figures
+//   <point>_x_m, _y_m, _z_m   world positions of named points, for stick figures (side: x-z, top: x-y)
 //   V_j, dVdt_w, dissipation_w  Lyapunov energy audit (chapter 5)
 
 #include <stdexcept>

@@ -80,3 +80,9 @@ target_link_libraries(vmc_fuzz_tests PRIVATE nlohmann_json::nlohmann_json GTest:
 target_compile_definitions(vmc_fuzz_tests PRIVATE VMC_BINARY="$<TARGET_FILE:vmc>" VMC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(vmc_fuzz_tests vmc)
 gtest_discover_tests(vmc_fuzz_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200)
+
+# Acceptance runs of the quadruped trot (issue 11): the paper's three experiments and the searches,
+# minutes of simulation, hence their own executable and a generous timeout.
+add_executable(vmc_quadruped_acceptance_tests acceptance/quadruped_trot_acceptance_test.cpp)
+target_link_libraries(vmc_quadruped_acceptance_tests PRIVATE vmc_cli_lib GTest::gtest_main)
+gtest_discover_tests(vmc_quadruped_acceptance_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 3600)

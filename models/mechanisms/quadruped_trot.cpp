@@ -90,6 +90,19 @@ Eigen::Matrix3d legJacobian(const QuadrupedGeometry& g, Leg /*leg*/, const Eigen
   return J;
 }
 
+Eigen::Vector3d legGravityTorques(const QuadrupedGeometry& g, const QuadrupedLegMasses& m, Leg leg, const Eigen::Vector3d& q,
+                                  const Eigen::Vector3d& gravity_body) {
+  // Eq 1 is linear in the link lengths: the centre of link i is the "foot" of the chain whose links
+  // are cut at its middle (the hip offsets delta l, lambda w, -h are constant and drop out of J).
+  QuadrupedGeometry hip = g, thigh = g, shank = g;
+  hip.a0 = 0.5 * g.a0, hip.a1 = 0.0, hip.a2 = 0.0;
+  thigh.a1 = 0.5 * g.a1, thigh.a2 = 0.0;
+  shank.a2 = 0.5 * g.a2;
+  return -(legJacobian(hip, leg, q).transpose() * (m.m0 * gravity_body) +
+           legJacobian(thigh, leg, q).transpose() * (m.m1 * gravity_body) +
+           legJacobian(shank, leg, q).transpose() * (m.m2 * gravity_body));
+}
+
 SerialChain legChain(const QuadrupedGeometry& g, Leg leg, const Eigen::Vector3d& joints) {
   SerialChain chain;
   chain.X = footPosition(g, leg, joints);

@@ -76,6 +76,20 @@ Eigen::Vector3d footPosition(const QuadrupedGeometry& g, Leg leg, const Eigen::V
 /// Does not depend on the leg (the offsets are constant), the argument is kept for symmetry.
 Eigen::Matrix3d legJacobian(const QuadrupedGeometry& g, Leg leg, const Eigen::Vector3d& joints);
 
+/// Table 1's leg link masses (kg), each centre of mass at its link's middle (section 2).
+struct QuadrupedLegMasses {
+  double m0 = 2.0;  ///< hip link
+  double m1 = 4.0;  ///< thigh
+  double m2 = 4.0;  ///< shank
+};
+
+/// Joint torques that hold one leg's links against gravity with the torso fixed (the leg masses the
+/// support model of section 3.1 neglects): tau = -sum_i J_i^T m_i g_B, g_B gravity in {O_b} (m/s^2),
+/// J_i the Jacobian of link i's centre of mass - eq 1 and its derivative with the chain cut at the
+/// link's middle (a0/2; a0 + a1/2; a0 + a1 + a2/2).
+Eigen::Vector3d legGravityTorques(const QuadrupedGeometry& g, const QuadrupedLegMasses& m, Leg leg, const Eigen::Vector3d& joints,
+                                  const Eigen::Vector3d& gravity_body_m_s2);
+
 /// The leg as a serial chain from the torso {A} = {O_b} to the foot {B}: X = foot position,
 /// J = legJacobian, R_OA = I. jointTorques(chain, f_foot) = J^T f_foot is eq (5), with f_foot the
 /// force the foot exerts on the ground (= minus the ground reaction).

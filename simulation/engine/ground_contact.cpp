@@ -1,5 +1,6 @@
 #include "simulation/engine/ground_contact.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "models/parameter_error.hpp"
@@ -10,11 +11,33 @@ double GroundProfile::height(double x) const {
   double h = std::tan(slope_rad) * x;
   for (const auto& s : steps)
     if (x >= s.x_m) h += s.rise_m;
+  for (const auto& r : ramps) h += r.rise_m * std::clamp((x - r.x_m) / r.length_m, 0.0, 1.0);
   return h;
 }
 
-Eigen::Vector3d GroundProfile::normal(double) const {
-  return Eigen::Vector3d(-std::sin(slope_rad), 0.0, std::cos(slope_rad));
+double GroundProfile::gradient(double x) const {
+  double g = std::tan(slope_rad);
+  for (const auto& r : ramps)
+    if (x >= r.x_m && x < r.x_m + r.length_m) g += r.rise_m / r.length_m;
+  return g;
+}
+
+Eigen::Vector3d GroundProfile::normal(double x) const {
+  // (-dh/dx, 0, 1) normalised: for a constant slope a, (-sin a, 0, cos a).
+  const double g = gradient(x);
+  return Eigen::Vector3d(-g, 0.0, 1.0) / std::sqrt(1.0 + g * g);
+}
+
+void validate(const GroundProfile& g) {
+  if (!std::isfinite(g.slope_rad)) throw ParameterError("ground.slope", g.slope_rad, "must be a finite number (rad)");
+  for (size_t i = 0; i < g.steps.size(); ++i)
+    if (!std::isfinite(g.steps[i].x_m) || !std::isfinite(g.steps[i].rise_m))
+      throw ParameterError("ground.steps[" + std::to_string(i) + "]", "x and rise must be finite numbers (m)");
+  for (size_t i = 0; i < g.ramps.size(); ++i) {
+    const std::string f = "ground.ramps[" + std::to_string(i) + "]";
+    if (!std::isfinite(g.ramps[i].x_m) || !std::isfinite(g.ramps[i].rise_m)) throw ParameterError(f, "x and rise must be finite numbers (m)");
+    requirePositive(f + ".length", g.ramps[i].length_m, "m");
+  }
 }
 
 double ContactParameters::damping() const {

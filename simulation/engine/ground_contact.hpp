@@ -8,7 +8,8 @@
 // Restitution e maps to damping through the linear spring-damper's coefficient of restitution:
 //   zeta = -ln e / sqrt(pi^2 + ln^2 e),  c = 2 zeta sqrt(k m_ref)
 // with m_ref the mass the contact is tuned for (for a robot, its mass over its feet).
-// The ground is a height profile: flat, sloped along x, and steps (a height change at x_i).
+// The ground is a height profile along x: a constant slope, steps (a height change at x_i) and ramps
+// (a height change spread linearly over [x_i, x_i + L_i]); the normal follows the local gradient.
 // A step's vertical face is not modelled: the height jumps and the normal stays vertical there.
 
 #include <vector>
@@ -22,12 +23,24 @@ struct GroundStep {
   double rise_m = 0.0;    ///< height added for x >= x_m (negative: a step down)
 };
 
+struct GroundRamp {
+  double x_m = 0.0;       ///< where the ramp starts
+  double length_m = 1.0;  ///< horizontal length over which it rises (> 0)
+  double rise_m = 0.0;    ///< height added at its end and beyond (negative: downhill)
+};
+
 struct GroundProfile {
   double slope_rad = 0.0;            ///< uphill along +x
   std::vector<GroundStep> steps;
+  std::vector<GroundRamp> ramps;
   double height(double x_m) const;
+  double gradient(double x_m) const;         ///< dh/dx (steps excluded: their faces are not modelled)
   Eigen::Vector3d normal(double x_m) const;  ///< unit, pointing out of the ground
+  bool flat() const { return slope_rad == 0.0 && steps.empty() && ramps.empty(); }
 };
+
+/// Throws ParameterError naming the field for a non-finite value or a ramp of length <= 0.
+void validate(const GroundProfile& g);
 
 struct ContactParameters {
   double stiffness_n_per_m = 2.0e4;

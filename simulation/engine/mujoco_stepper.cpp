@@ -123,8 +123,10 @@ class NativePlant {
   RobotData data_;
   std::vector<ContactPointSpec> contacts_;
   std::vector<int> geom_site_;  ///< per geom: the contact point (index in contacts_) it belongs to, or -1
-  std::vector<int> actuator_dof_, actuator_qpos_, actuator_state_;
+  std::vector<int> actuator_dof_, actuator_qpos_, actuator_state_, wrench_body_;
   SensorMap sensor_map_;
+  double t_s_ = 0.0;                ///< time of the step begun last (external wrenches are held over it)
+  double external_power_w_ = 0.0;   ///< of the external wrenches, at the last solve()
   Eigen::VectorXd actuator_x_;     ///< all actuators' own states, concatenated
   Eigen::VectorXd held_command_;   ///< limited command of the previous step (zero before the first)
 };
@@ -146,6 +148,10 @@ NativePlant::NativePlant(const RobotSetup& setup, const Eigen::VectorXd& qpos0, 
   }
   contacts_ = model.contactPoints(setup.contact_sites);
   assignGeomsToSites();
+  for (const ExternalWrench& w : setup.external_wrenches) {
+    if (!w.wrench) throw std::invalid_argument("external wrench on '" + w.body + "' has no function of time");
+    wrench_body_.push_back(model.bodyId(w.body));
+  }
   std::vector<std::string> joints;
   for (const auto& a : setup.actuators) joints.push_back(a.joint);
   sensor_map_ = SensorMap::of(model, joints, setup.pitch_joint, setup.attitude_joint, setup.contact_switch_threshold_n);
@@ -167,6 +173,7 @@ std::string NativePlant::beginStep(double t_s) {
   if (std::string bad = badValues("qvel", d->qvel, m->nv, t_s); !bad.empty()) return bad;
   const WarningCounts before(d);
   mj_step1(m, d);
+  t_s_ = t_s;
   return badValueReport(d, before, t_s);
 }
 
@@ -176,6 +183,15 @@ void NativePlant::solve(const Eigen::VectorXd& joint_torque_n_m) {
   mju_zero(d->qfrc_applied, m->nv);  // MuJoCo never clears either
   mju_zero(d->xfrc_applied, 6 * m->nbody);
   for (size_t i = 0; i < actuator_dof_.size(); ++i) d->qfrc_applied[actuator_dof_[i]] += joint_torque_n_m(i);
+  // External wrenches at the step's start time, held over the step (as the controller's torques).
+  external_power_w_ = 0.0;
+  if (!wrench_body_.empty()) {
+    Eigen::VectorXd force = Eigen::VectorXd::Zero(m->nv), scratch;
+    const Eigen::VectorXd qvel = Eigen::Map<const Eigen::VectorXd>(d->qvel, m->nv);
+    for (size_t i = 0; i < wrench_body_.size(); ++i)
+      external_power_w_ += externalWrenchForce(data_, wrench_body_[i], setup_.external_wrenches[i].wrench(t_s_), qvel, force, scratch);
+    Eigen::Map<Eigen::VectorXd>(d->qfrc_applied, m->nv) += force;
+  }
   mj_fwdActuation(m, d);
   mj_fwdAcceleration(m, d);
   mj_fwdConstraint(m, d);
@@ -305,6 +321,7 @@ PlantSnapshot NativePlant::snapshot(const Sensors& sensors, const Command& comma
     p.actuator_energy_j += actuatorStoredEnergy(a, x, p.limited_torque(i), theta);
   }
   solve(p.applied_torque);
+  p.external_power_w = external_power_w_;
   p.contacts = contactForces();
   p.contact_power_w = contactPower(p.qvel);
   p.kinetic_j = data_.kineticEnergy();  // qM from mj_step1, qvel at t_k

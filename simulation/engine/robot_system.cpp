@@ -8,6 +8,16 @@
 
 namespace vmc {
 
+double externalWrenchForce(RobotData& data, int body, const Eigen::Matrix<double, 6, 1>& wrench, const Eigen::VectorXd& qvel,
+                           Eigen::VectorXd& generalized_force, Eigen::VectorXd& scratch) {
+  const mjModel* m = data.model().mj();
+  mjData* d = data.mj();
+  scratch.setZero(m->nv);
+  mj_applyFT(m, d, wrench.data(), wrench.data() + 3, d->xipos + 3 * body, body, scratch.data());
+  generalized_force += scratch;
+  return scratch.dot(qvel);  // J^T w . q_dot = w . (J q_dot): the wrench's power
+}
+
 void matchActuatorsToController(std::vector<JointActuatorSpec>& actuators, const Controller& controller) {
   const std::vector<std::string> joints = controller.actuatedJoints();
   if (joints.size() != actuators.size())
@@ -38,11 +48,17 @@ RobotSystem::RobotSystem(RobotSetup setup, Controller& controller)
   integrals_ = next_state;
   contacts_ = m.contactPoints(setup_.contact_sites);
   validate(setup_.contact);
+  validate(setup_.ground);
+  for (const ExternalWrench& w : setup_.external_wrenches) {
+    if (!w.wrench) throw std::invalid_argument("external wrench on '" + w.body + "' has no function of time");
+    wrench_body_.push_back(m.bodyId(w.body));
+  }
   sensor_map_ = SensorMap::of(m, joints, setup_.pitch_joint, setup_.attitude_joint, setup_.contact_switch_threshold_n);
   anchor_ = Eigen::Map<const Eigen::VectorXd>(m.mj()->qpos0, m.nq());
   scratch_qpos_.resize(m.nq());
   scratch_qvel_.resize(nv_);
   scratch_force_.resize(nv_);
+  scratch_wrench_force_.resize(nv_);
   scratch_jacobian_.resize(3, nv_);
   contact_forces_.resize(contacts_.size());
 }
@@ -99,6 +115,15 @@ double RobotSystem::computeContactForces(const Eigen::VectorXd& qvel, Eigen::Vec
   return power_w;
 }
 
+double RobotSystem::applyExternalWrenches(double t, const Eigen::VectorXd& qvel, Eigen::VectorXd& force) {
+  double power_w = 0.0;
+  for (size_t i = 0; i < wrench_body_.size(); ++i) {
+    power_w += externalWrenchForce(data_, wrench_body_[i], setup_.external_wrenches[i].wrench(t), qvel, force,
+                                   scratch_wrench_force_);
+  }
+  return power_w;
+}
+
 std::vector<ContactForce> RobotSystem::contactForces() {
   scratch_qvel_ = Eigen::Map<const Eigen::VectorXd>(data_.mj()->qvel, nv_);
   computeContactForces(scratch_qvel_, nullptr);
@@ -135,6 +160,7 @@ PlantSnapshot RobotSystem::evaluate(double t, const Eigen::VectorXd& y, const Co
     p.motor_power_w += motorPower(a, x, p.limited_torque(i), theta, rate);
     p.actuator_energy_j += actuatorStoredEnergy(a, x, p.limited_torque(i), theta);
   }
+  p.external_power_w = applyExternalWrenches(t, p.qvel, force);
   p.kinetic_j = data_.kineticEnergy();
   p.gravity_potential_j = data_.gravityPotential();
   data_.computeAccelerations(force);
@@ -153,6 +179,7 @@ bool RobotSystem::derivatives(double t, ConstState y, const Command* held, Eigen
   scratch_qvel_ = y.segment(nv_, nv_);
   scratch_force_.setZero();
   const double contact_power_w = computeContactForces(scratch_qvel_, &scratch_force_);
+  applyExternalWrenches(t, scratch_qvel_, scratch_force_);
   Command evaluated;  // continuous control only: the controller's force law at this very state
   const Command* command = held;
   if (!command) {

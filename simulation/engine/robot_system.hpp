@@ -8,6 +8,7 @@
 //   integrals: virtual-damper dissipation, actuator work on the robot, contact work (J) - the
 //   terms of the chapter-5 energy audit, integrated to the integrator's accuracy.
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -20,6 +21,15 @@
 
 namespace vmc {
 
+/// A force and torque on a body from outside the robot, as a function of time: a push, a pendulum's
+/// impact. World frame, acting at the body's centre of mass (MuJoCo's xfrc_applied convention).
+/// The engines evaluate it at the dynamics' own times and do not stop at its kinks: give a
+/// continuous function (a half-sine pulse), or expect the integrator to work harder at a jump.
+struct ExternalWrench {
+  std::string body;
+  std::function<Eigen::Matrix<double, 6, 1>(double t_s)> wrench;  ///< (force N, torque N m)
+};
+
 struct RobotSetup {
   std::shared_ptr<const RobotModel> model;
   std::vector<JointActuatorSpec> actuators;  ///< one per Controller::actuatedJoints(), same order
@@ -29,12 +39,19 @@ struct RobotSetup {
   std::string pitch_joint;                   ///< boom hinge read as the pitch sensor ("" = none)
   std::string attitude_joint;                ///< free joint read by the attitude sensor ("" = none)
   double contact_switch_threshold_n = 1.0;
+  std::vector<ExternalWrench> external_wrenches;
 };
 
 /// Pairs each actuator with the controller's joint of the same index (an empty joint name takes
 /// it), then validates it. Throws std::invalid_argument when the counts or names disagree, and
 /// ParameterError for an invalid actuator. Both engines call it.
 void matchActuatorsToController(std::vector<JointActuatorSpec>& actuators, const Controller& controller);
+
+/// Adds J^T w of an external wrench (world frame, at the body's centre of mass) to a generalized
+/// force, for the kinematics held in data; returns its power at the velocity qvel (W). `scratch`
+/// (resized to nv) holds J^T w, so that a caller on the right-hand-side path allocates nothing.
+double externalWrenchForce(RobotData& data, int body, const Eigen::Matrix<double, 6, 1>& wrench, const Eigen::VectorXd& qvel,
+                           Eigen::VectorXd& generalized_force, Eigen::VectorXd& scratch);
 
 /// Everything about one instant that a trace records.
 struct PlantSnapshot {
@@ -46,6 +63,7 @@ struct PlantSnapshot {
   std::vector<ContactForce> contacts;
   double kinetic_j = 0.0, gravity_potential_j = 0.0, actuator_energy_j = 0.0;
   double actuator_power_w = 0.0, motor_power_w = 0.0, contact_power_w = 0.0;
+  double external_power_w = 0.0;  ///< of RobotSetup::external_wrenches
 };
 
 class RobotSystem {
@@ -112,6 +130,9 @@ class RobotSystem {
   /// Contact forces into contact_forces_ (after setKinematics); with generalized force and power
   /// accumulated into `force` / returned when force is given.
   double computeContactForces(const Eigen::VectorXd& qvel, Eigen::VectorXd* force);
+  /// Adds J^T w of every external wrench at time t to `force` (after setKinematics; no
+  /// allocation); returns their power at qvel (W).
+  double applyExternalWrenches(double t, const Eigen::VectorXd& qvel, Eigen::VectorXd& force);
   std::vector<ContactForce> contactForces();
   PlantSnapshot evaluate(double t, const Eigen::VectorXd& y, const Command* held);
 
@@ -119,12 +140,12 @@ class RobotSystem {
   Controller& controller_;
   RobotData data_;
   std::vector<ContactPointSpec> contacts_;
-  std::vector<int> actuator_dof_, actuator_qpos_, actuator_state_;
+  std::vector<int> actuator_dof_, actuator_qpos_, actuator_state_, wrench_body_;
   SensorMap sensor_map_;
   int nv_ = 0, integrals_ = 0;
   Eigen::VectorXd anchor_;
   // Scratch for the allocation-free right-hand side.
-  Eigen::VectorXd scratch_qpos_, scratch_qvel_, scratch_force_;
+  Eigen::VectorXd scratch_qpos_, scratch_qvel_, scratch_force_, scratch_wrench_force_;
   Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> scratch_jacobian_;
   std::vector<ContactForce> contact_forces_;
 };

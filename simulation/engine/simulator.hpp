@@ -54,7 +54,7 @@ struct SimulationOptions {
   /// Extra trace columns from a snapshot (scenario-specific, e.g. body height above the ground).
   std::vector<std::string> extra_columns;
   std::function<std::vector<double>(const PlantSnapshot&)> extra_values;
-  std::vector<std::string> trace_points;  ///< bodies or sites whose world x, z go in the trace
+  std::vector<std::string> trace_points;  ///< bodies or sites whose world x, y, z go in the trace
 };
 
 void validate(const SimulationOptions& o);

@@ -39,11 +39,12 @@ TraceRecorder::TraceRecorder(const RobotSetup& setup, const Controller& controll
     for (const char* p : {"_fx_n", "_fy_n", "_fz_n", "_gap_m"}) c.push_back(s + p);
   for (const auto& p : points) {
     c.push_back(p + "_x_m");
+    c.push_back(p + "_y_m");
     c.push_back(p + "_z_m");
     point_ids_.push_back(pointId(m, p));
   }
   for (const char* e : {"KE_j", "U_grav_j", "V_j", "dVdt_w", "dissipation_w", "power_actuators_w", "power_motor_w",
-                        "power_contact_w", "E_dissipated_j", "W_actuators_j", "W_contact_j"})
+                        "power_contact_w", "power_external_w", "E_dissipated_j", "W_actuators_j", "W_contact_j"})
     c.push_back(e);
   for (const auto& e : extra_columns) c.push_back(e);
 }
@@ -70,11 +71,10 @@ void TraceRecorder::record(double t, int discrete_state, const PlantSnapshot& p,
   scratch_->setState(p.qpos, p.qvel);
   for (const auto& [is_site, id] : point_ids_) {
     const Eigen::Vector3d x = is_site ? scratch_->sitePosition(id) : scratch_->bodyPosition(id);
-    r.push_back(x.x());
-    r.push_back(x.z());
+    r.insert(r.end(), {x.x(), x.y(), x.z()});
   }
   r.insert(r.end(), {p.kinetic_j, p.gravity_potential_j, v, dv, p.command.virtual_dissipation_w, p.actuator_power_w,
-                     p.motor_power_w, p.contact_power_w, integrals[0], integrals[1], integrals[2]});
+                     p.motor_power_w, p.contact_power_w, p.external_power_w, integrals[0], integrals[1], integrals[2]});
   r.insert(r.end(), extra.begin(), extra.end());
   if (r.size() != trace_.columns.size())
     throw std::logic_error("trace row has " + std::to_string(r.size()) + " values for " + std::to_string(trace_.columns.size()) +

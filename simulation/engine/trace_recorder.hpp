@@ -15,7 +15,7 @@ namespace vmc {
 
 class TraceRecorder {
  public:
-  /// points: bodies or sites whose world x, z are recorded (throws ParameterError for an unknown name).
+  /// points: bodies or sites whose world x, y, z are recorded (throws ParameterError for an unknown name).
   TraceRecorder(const RobotSetup& setup, const Controller& controller, const std::vector<std::string>& points,
                 const std::vector<std::string>& extra_columns);
   /// energies: V, dV/dt (NaN if not computed); integrals: dissipated energy, actuator work, contact work.

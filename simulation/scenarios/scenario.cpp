@@ -32,6 +32,7 @@ const std::vector<std::unique_ptr<Scenario>>& scenarioRegistry() {
     std::vector<std::unique_ptr<Scenario>> r;
     for (auto& s : footScenarios()) r.push_back(std::move(s));
     for (auto& s : springTurkeyScenarios()) r.push_back(std::move(s));
+    for (auto& s : quadrupedScenarios()) r.push_back(std::move(s));
     return r;
   }();
   return registry;

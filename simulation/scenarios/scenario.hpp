@@ -9,6 +9,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,9 +32,20 @@ Criterion atLeast(const std::string& name, double value, double min, const std::
 Criterion atMost(const std::string& name, double value, double max, const std::string& unit = "");
 Criterion within(const std::string& name, double value, double lo, double hi, const std::string& unit = "");
 
+/// How well one stretch of a run followed a constant command (e.g. a trot-omni segment).
+struct SegmentSummary {
+  std::string name;
+  double t0_s = 0.0, t1_s = 0.0;  ///< the window judged (after the segment's settling time)
+  Eigen::Vector3d command = Eigen::Vector3d::Zero();    ///< what was asked (scenario units, e.g. v_x, v_y, w_z)
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();       ///< measured mean over the window
+  Eigen::Vector3d rms_error = Eigen::Vector3d::Zero();  ///< RMS of measured - command over the window
+};
+
 struct ScenarioEvaluation {
   std::vector<Criterion> criteria;
   std::vector<std::pair<std::string, double>> metrics;  ///< in report order
+  std::vector<std::pair<std::string, bool>> flags;      ///< yes/no metrics ("fell"), reported as booleans
+  std::vector<SegmentSummary> segments;                 ///< per-segment tracking, when the scenario has segments
 };
 
 struct ScenarioParameter {
@@ -54,6 +66,17 @@ struct ScenarioSetup {
   std::vector<StickFigureSpec> sticks;
 };
 
+/// The boundary `vmc sim SCENARIO --search` bisects for (scenario_search.hpp).
+struct ScenarioSearch {
+  std::string parameter;  ///< the scenario parameter varied
+  double passing = 0.0;   ///< a value where the scenario is expected to pass
+  double failing = 0.0;   ///< and one where it is expected to fail (either side of `passing`)
+  double tolerance = 0.0; ///< stop when |failing - passing| <= tolerance (the parameter's unit)
+  std::string result;     ///< the boundary's metric name, e.g. "max_impulse_survived"
+  std::string actuator;   ///< the actuator every joint gets during the search ("": the run's own)
+  std::string doc;        ///< one line: what the boundary means
+};
+
 class Scenario {
  public:
   virtual ~Scenario() = default;
@@ -62,6 +85,8 @@ class Scenario {
   virtual ScenarioParameters parameters() const = 0;  ///< defaults
   /// Throws ParameterError naming the parameter for an invalid value.
   virtual ScenarioSetup build(const ScenarioParameters& params) const = 0;
+  /// The boundary its --search bisects for, if it has one.
+  virtual std::optional<ScenarioSearch> search() const { return std::nullopt; }
 };
 
 /// Every scenario `vmc sim` knows, in --help order.

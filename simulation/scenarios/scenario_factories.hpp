@@ -12,5 +12,7 @@ namespace vmc {
 std::vector<std::unique_ptr<Scenario>> footScenarios();
 /// knee-bends, stupid-walking, walking (thesis chapter 9 and beyond): spring_turkey_scenarios.cpp.
 std::vector<std::unique_ptr<Scenario>> springTurkeyScenarios();
+/// trot-omni, trot-terrain, trot-impact, trot-speed (Zhang et al. 2016 and beyond): quadruped_scenarios.cpp.
+std::vector<std::unique_ptr<Scenario>> quadrupedScenarios();
 
 }  // namespace vmc

@@ -55,6 +55,9 @@ ScenarioRun runScenario(const Scenario& scenario, const ScenarioRunOptions& o) {
     requireGroundWithinReach(*o.ground, setup.robot, setup.qpos0);
     setup.robot.ground = *o.ground;
   }
+  if (o.engine == SimulationEngine::kMujoco && !setup.robot.ground.flat())
+    throw ParameterError("engine", "MuJoCo's own stepping has only the model's flat floor; " + scenario.name() +
+                                       "'s terrain (slopes, steps, ramps) needs the cvode engine");
   if (o.max_steps > 0) setup.options.integrator.max_steps_per_call = o.max_steps;
   if (o.max_total_steps > 0) setup.options.integrator.max_total_steps = o.max_total_steps;
   if (o.max_wall_s > 0.0) setup.options.max_wall_s = o.max_wall_s;

@@ -2,6 +2,7 @@
 // path (trace kept, marked INCOMPLETE, exit 3), and one-line errors for bad input.
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -148,10 +149,66 @@ TEST(SimCommand, IntegratorAndTimestepAreChosenByNameAndReported) {
   EXPECT_EQ(j["integrator"]["steps"], 200);  // two MuJoCo steps per 1 ms control tick
 }
 
+TEST(SimCommand, TrotOmniJsonHasBooleanFlagsAndSegments) {
+  // 3 s of a trot-omni with 1.5 s segments: the first two judged, the rest not reached (null means,
+  // failing criteria, exit 1) - the contract's shape either way.
+  const CommandResult r = vmc("sim trot-omni --t-end 3 --set segment_duration=1.5 --set settle=0.5 --json");
+  ASSERT_EQ(r.exit_code, 1) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["scenario"], "trot-omni");
+  const nlohmann::json& m = j["metrics"];
+  ASSERT_TRUE(m["fell"].is_boolean());
+  EXPECT_FALSE(m["fell"].get<bool>());
+  for (const char* k : {"roll_max", "pitch_max", "height_dev_max"}) EXPECT_TRUE(m[k].is_number()) << k;
+  ASSERT_TRUE(m["segments"].is_array());
+  ASSERT_EQ(m["segments"].size(), 8u);
+  EXPECT_EQ(m["segments"][1]["name"], "forward");
+  EXPECT_DOUBLE_EQ(m["segments"][1]["t0"].get<double>(), 2.0);
+  EXPECT_DOUBLE_EQ(m["segments"][1]["t1"].get<double>(), 3.0);
+  EXPECT_EQ(m["segments"][1]["command"], nlohmann::json::array({0.5, 0.0, 0.0}));
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_TRUE(m["segments"][0]["mean"][k].is_number());
+    EXPECT_TRUE(m["segments"][0]["rms_error"][k].is_number());
+    EXPECT_TRUE(m["segments"][7]["mean"][k].is_null());  // never reached
+  }
+  EXPECT_LT(std::abs(m["segments"][0]["mean"][0].get<double>()), 0.05);  // in place
+}
+
+TEST(SimCommand, TrotImpactReportsItsImpulseAndWritesSideAndTopViews) {
+  const fs::path out = scratch("impact");
+  const CommandResult r =
+      vmc("sim trot-impact --set impact_time=1 --set duration=4.5 --set recovery_limit=3 --json --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_DOUBLE_EQ(j["metrics"]["impulse"].get<double>(), 88.0);
+  EXPECT_TRUE(j["metrics"]["recovery_s"].is_number());
+  EXPECT_GT(j["metrics"]["roll_peak"].get<double>(), 0.0);
+  EXPECT_FALSE(j["metrics"]["fell"].get<bool>());
+  for (const char* f : {"trot_impact.png", "stick_side.png", "stick_top.png", "stick_top.gp", "energy.png", "summary.json"})
+    EXPECT_TRUE(fs::exists(out / f) && fs::file_size(out / f) > 0) << f;
+  std::ifstream trace(out / "trace.csv");
+  std::string header;
+  std::getline(trace, header);
+  for (const char* c : {"q_root_0", "qd_root_5", "tau_d_FL_knee", "tau_FL_knee", "F_z_n", "T_x_n_m", "FL_foot_fz_n",
+                        "FL_foot_y_m", "push_y_n", "v_y_true_m_s", "power_external_w", "V_j", "dVdt_w", "state"})
+    EXPECT_NE(header.find(c), std::string::npos) << c;
+  std::ifstream gp(out / "stick_top.gp");
+  const std::string script((std::istreambuf_iterator<char>(gp)), std::istreambuf_iterator<char>());
+  EXPECT_NE(script.find("y (m)"), std::string::npos);  // seen from above
+}
+
+TEST(SimCommand, SearchNeedsAScenarioWithOne) {
+  const CommandResult r = vmc("sim stupid-walking --search");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("--search"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
 TEST(SimCommand, ListShowsEveryScenarioWithItsParameters) {
   const CommandResult r = vmc("sim --list");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* s : {"foot-vmc", "foot-ik", "knee-bends", "stupid-walking", "walking", "stride = ", "m/s"})
+  for (const char* s : {"foot-vmc", "foot-ik", "knee-bends", "stupid-walking", "walking", "trot-omni", "trot-terrain",
+                        "trot-impact", "trot-speed", "--search: max_impulse_survived", "stride = ", "m/s"})
     EXPECT_NE(r.out.find(s), std::string::npos) << s;
 }
 

@@ -163,6 +163,33 @@ TEST_F(SimulationPlotsTest, MissingColumnThrowsNamingColumnAndFigureBeforeWritin
   EXPECT_FALSE(fs::exists(out.file("walking_data.png")));
 }
 
+TEST_F(SimulationPlotsTest, TopViewsReadYAndFiguresPlotAgainstAnyColumn) {
+  // A top view reads P_x_m against P_y_m (and has no ground); a figure may plot against the distance.
+  TraceTable trace = walkerTrace(1.0, 0.01);
+  trace.columns.push_back("hip_y_m");
+  for (auto& row : trace.rows) row.push_back(0.1 * row[0]);
+  StickFigureSpec top{"top_view", {{{"hip", "hip"}, false, "hip"}}, 0.5, {"hip"}, ""};
+  top.top_view = true;
+  TraceFigureSpec against_x{"against_x", "", 1, {{"height", "z (m)", {{"body_z_m", "z", false}}}}, "body_x_m", "x (m)"};
+  {
+    OutputDirectory out(target_);
+    writeSimulationPlots(out, trace, {against_x}, {top});
+    out.commit();
+  }
+  EXPECT_EQ(linesStartingWith(target_ / "top_view_paths.dat", "# path of hip: x_m,y_m"), 1u);
+  EXPECT_EQ(linesStartingWith(target_ / "against_x.dat", "# body_x_m,body_z_m"), 1u);
+  std::ifstream gp(target_ / "top_view.gp");
+  const std::string script((std::istreambuf_iterator<char>(gp)), std::istreambuf_iterator<char>());
+  EXPECT_NE(script.find("set ylabel \"y (m)\""), std::string::npos);
+  EXPECT_EQ(script.find("ground"), std::string::npos);
+  // A top view cannot stand on a ground column; an x column must exist.
+  top.ground_column_or_empty = "body_z_m";
+  OutputDirectory again(target_ / "again");
+  EXPECT_THROW(writeSimulationPlots(again, trace, {}, {top}), std::invalid_argument);
+  against_x.x_column = "no_such_x";
+  EXPECT_THROW(writeSimulationPlots(again, trace, {against_x}, {}), std::invalid_argument);
+}
+
 TEST_F(SimulationPlotsTest, MissingStickPointThrowsNamingItsColumn) {
   const TraceTable trace = walkerTrace(1.0, 0.01);
   OutputDirectory out(target_);
