@@ -19,6 +19,12 @@ set(CMAKE_SHARED_LINKER_FLAGS_SANITIZE "-fsanitize=address,undefined")
 option(VMC_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(VMC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 
+# Headers are included by their path from the source root ("simulation/engine/simulator.hpp"):
+# the same path in the build tree and, once installed, under <prefix>/include/vmc (cmake/install.cmake).
+include(GNUInstallDirs)
+set(VMC_INCLUDE_ROOT $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/vmc>)
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -37,7 +43,7 @@ add_library(vmc_io
   io/output_directory.cpp
   io/output_path.cpp
 )
-target_include_directories(vmc_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_include_directories(vmc_io PUBLIC ${VMC_INCLUDE_ROOT} $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)
 
 # Linear-systems core and the chapter 6-8 realisability analysis.
 add_library(vmc_analysis
@@ -62,7 +68,7 @@ add_library(vmc_analysis
   models/linear/linear_vmc_problem.cpp
   models/linear/chapter8.cpp
 )
-target_include_directories(vmc_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(vmc_analysis PUBLIC ${VMC_INCLUDE_ROOT})
 target_link_libraries(vmc_analysis PUBLIC Eigen3::Eigen)
 # LAPACK (through LAPACKE, OpenBLAS underneath): zgesdd for all singular values, measured several
 # times faster than Eigen's JacobiSVD on 12x12 complex matrices, and dggevx for the zeros of the
@@ -82,7 +88,7 @@ add_library(vmc_config
   config/toml_reader.cpp
   config/problem_config.cpp
 )
-target_include_directories(vmc_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(vmc_config PUBLIC ${VMC_INCLUDE_ROOT})
 target_link_libraries(vmc_config PUBLIC vmc_analysis tomlplusplus::tomlplusplus)
 
 # The virtual model language (thesis chapters 2-3, 5, 6.1) and the mechanisms written in it.
@@ -95,7 +101,7 @@ add_library(vmc_virtual_models
   virtual_models/component_torques.cpp
   ${VMC_MECHANISM_SOURCES}
 )
-target_include_directories(vmc_virtual_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(vmc_virtual_models PUBLIC ${VMC_INCLUDE_ROOT})
 target_link_libraries(vmc_virtual_models PUBLIC vmc_analysis)
 
 # Parameter sweeps (threads, and MPI ranks when OpenMPI is installed).
@@ -109,7 +115,7 @@ add_library(vmc_sweeps
   sweeps/tuning.cpp
   sweeps/evaluation_job.cpp
 )
-target_include_directories(vmc_sweeps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(vmc_sweeps PUBLIC ${VMC_INCLUDE_ROOT})
 find_package(Threads REQUIRED)
 find_package(NLopt REQUIRED)
 target_link_libraries(vmc_sweeps PUBLIC vmc_io vmc_analysis vmc_config vmc_simulation tomlplusplus::tomlplusplus CLI11::CLI11 Threads::Threads NLopt::nlopt)
@@ -121,33 +127,38 @@ endif()
 # Full nonlinear simulation (issue 4): MuJoCo for rigid-body dynamics, SUNDIALS CVODE (BDF) and
 # ARKODE (one-step Runge-Kutta pairs, issue 10) for time.
 # Debian's mujoco CMake config (2.2.2) lists /usr/include/libqhull_r, which libmujoco-dev does not
-# pull in, so its imported target fails to generate: find the header and library directly.
-find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
-find_library(MUJOCO_LIBRARY mujoco REQUIRED)
+# pull in, so its imported target fails to generate: cmake/FindMuJoCo.cmake finds the header and
+# library directly (and is installed for find_package(vmc)).
+find_package(MuJoCo MODULE REQUIRED)
 find_package(SUNDIALS REQUIRED)
 file(GLOB_RECURSE VMC_SIMULATION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/simulation/*.cpp)
 add_library(vmc_simulation ${VMC_SIMULATION_SOURCES})
-target_include_directories(vmc_simulation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_include_directories(vmc_simulation SYSTEM PUBLIC ${MUJOCO_INCLUDE_DIR})
-target_link_libraries(vmc_simulation PUBLIC vmc_virtual_models ${MUJOCO_LIBRARY} SUNDIALS::cvode_shared
+target_include_directories(vmc_simulation PUBLIC ${VMC_INCLUDE_ROOT})
+target_link_libraries(vmc_simulation PUBLIC vmc_virtual_models MuJoCo::MuJoCo SUNDIALS::cvode_shared
                       SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared)
-# MJCF robot models: found next to the sources, or where VMC_MODELS_DIR points at run time.
-target_compile_definitions(vmc_simulation PUBLIC VMC_DEFAULT_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models/robots")
+# MJCF robot models: where VMC_MODELS_DIR points at run time, else next to the sources, else where
+# `cmake --install` put them (<prefix>/share/vmc/robots).
+target_compile_definitions(vmc_simulation PRIVATE VMC_DEFAULT_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models/robots"
+                           VMC_INSTALLED_MODELS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/vmc/robots")
 
 # Plots (gnuplot-iostream) and reports (tables, JSON, CSV).
 file(GLOB VMC_OUTPUT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plots/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/reports/*.cpp)
 add_library(vmc_output ${VMC_OUTPUT_SOURCES})
-target_include_directories(vmc_output PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(vmc_output PUBLIC ${VMC_INCLUDE_ROOT})
 target_link_libraries(vmc_output PUBLIC vmc_io vmc_analysis vmc_virtual_models vmc_sweeps vmc_simulation nlohmann_json::nlohmann_json Boost::iostreams Boost::filesystem Boost::system)
 
 # Command-line front end.
 file(GLOB VMC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 list(REMOVE_ITEM VMC_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
 add_library(vmc_cli_lib ${VMC_CLI_SOURCES})
-target_include_directories(vmc_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(vmc_cli_lib PUBLIC ${VMC_INCLUDE_ROOT})
 target_link_libraries(vmc_cli_lib PUBLIC vmc_output CLI11::CLI11 tomlplusplus::tomlplusplus)
 add_executable(vmc cli/main.cpp)
 target_link_libraries(vmc PRIVATE vmc_cli_lib)
+
+# cmake --install: headers, libraries (vmc::analysis, vmc::simulation, ...), the CLI, the robots
+# and the vmcConfig.cmake package for find_package(vmc).
+include(cmake/install.cmake)
 
 if(VMC_BUILD_TESTS)
   enable_testing()

@@ -11,7 +11,10 @@ namespace vmc {
 
 std::string modelsDirectory() {
   if (const char* env = std::getenv("VMC_MODELS_DIR"); env && *env) return env;
-  return VMC_DEFAULT_MODELS_DIR;
+  // The source tree's copy while it exists (a developer's build); an installed vmc whose source
+  // is gone reads the copy `cmake --install` put under <prefix>/share/vmc/robots.
+  if (std::filesystem::is_directory(VMC_DEFAULT_MODELS_DIR)) return VMC_DEFAULT_MODELS_DIR;
+  return VMC_INSTALLED_MODELS_DIR;
 }
 
 namespace {

@@ -71,7 +71,8 @@ class RobotModel {
   bool unconstrained_ = false;
 };
 
-/// Directory holding the MJCF models: $VMC_MODELS_DIR if set, else the source tree's models/robots.
+/// Directory holding the MJCF models: $VMC_MODELS_DIR if set, else the source tree's models/robots
+/// when it exists, else the installed copy (<prefix>/share/vmc/robots).
 std::string modelsDirectory();
 
 /// Scratch space for one evaluator of a RobotModel.
