@@ -86,3 +86,18 @@ gtest_discover_tests(vmc_fuzz_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200
 add_executable(vmc_quadruped_acceptance_tests acceptance/quadruped_trot_acceptance_test.cpp)
 target_link_libraries(vmc_quadruped_acceptance_tests PRIVATE vmc_cli_lib GTest::gtest_main)
 gtest_discover_tests(vmc_quadruped_acceptance_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 3600)
+
+# Issue 13 part 4, vmc as a library: installs this build into a temporary prefix, checks the layout
+# and the installed `vmc --version`, then configures, builds and runs examples/cmake-consumer against
+# that prefix (tests/install/cmake_consumer_test.cmake). Label "install"; about a minute on 2 cores.
+if(CMAKE_BUILD_TYPE STREQUAL "Sanitize")
+  set(VMC_CONSUMER_CXX_FLAGS "${VMC_SANITIZE_FLAGS}")
+  set(VMC_CONSUMER_LINKER_FLAGS "${CMAKE_EXE_LINKER_FLAGS_SANITIZE}")
+endif()
+add_test(NAME VmcInstall.CmakeConsumer
+         COMMAND ${CMAKE_COMMAND} -DVMC_BUILD_DIR=${CMAKE_BINARY_DIR} -DVMC_SOURCE_DIR=${CMAKE_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cmake_consumer -DCONSUMER_CXX=${CMAKE_CXX_COMPILER}
+                 -DCONSUMER_BUILD_TYPE=${CMAKE_BUILD_TYPE} "-DCONSUMER_CXX_FLAGS=${VMC_CONSUMER_CXX_FLAGS}"
+                 "-DCONSUMER_LINKER_FLAGS=${VMC_CONSUMER_LINKER_FLAGS}"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install/cmake_consumer_test.cmake)
+set_tests_properties(VmcInstall.CmakeConsumer PROPERTIES LABELS install TIMEOUT 300)
