@@ -2,11 +2,12 @@
 #
 #   <prefix>/bin/vmc                       the command-line tool
 #   <prefix>/include/vmc/<folder>/*.hpp    the headers, by the same paths as in the source tree
-#   <prefix>/lib/libvmc_*.a                the libraries (static unless BUILD_SHARED_LIBS)
+#   <prefix>/lib/libvmc_*.a                the libraries (static)
 #   <prefix>/lib/cmake/vmc/                vmcConfig.cmake, its version file, the exported targets
 #                                          and FindMuJoCo.cmake
 #   <prefix>/share/vmc/robots/             the MJCF robots (RobotModel::load("spring_turkey"))
-#   <prefix>/share/doc/vmc/                LICENSE, README.md
+#   <prefix>/share/vmc/configs/            the example problem, sweep and tuning files
+#   <prefix>/share/doc/vmc/                LICENSE, README.md, examples/
 #
 # A consumer writes find_package(vmc 0.1 REQUIRED) and links the namespaced targets below;
 # examples/cmake-consumer is one, built and run by the test VmcInstall.CmakeConsumer.
@@ -25,8 +26,7 @@ set_target_properties(vmc PROPERTIES EXPORT_NAME vmc)
 install(TARGETS ${VMC_EXPORTED_LIBRARIES} vmc EXPORT vmcTargets
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/vmc)
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
 foreach(folder analysis models virtual_models simulation sweeps io config plots reports cli)
   install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${folder} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/vmc
@@ -34,7 +34,9 @@ foreach(folder analysis models virtual_models simulation sweeps io config plots 
 endforeach()
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/vmc_version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/vmc)
 install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/models/robots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/vmc/robots)
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/vmc/configs)
 install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/LICENSE ${CMAKE_CURRENT_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/examples/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples PATTERN "build*" EXCLUDE)
 
 set(VMC_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/vmc)
 install(EXPORT vmcTargets NAMESPACE vmc:: DESTINATION ${VMC_INSTALL_CMAKEDIR})

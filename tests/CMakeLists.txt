@@ -91,12 +91,14 @@ gtest_discover_tests(vmc_quadruped_acceptance_tests DISCOVERY_TIMEOUT 60 PROPERT
 # and the installed `vmc --version`, then configures, builds and runs examples/cmake-consumer against
 # that prefix (tests/install/cmake_consumer_test.cmake). Label "install"; about a minute on 2 cores.
 if(CMAKE_BUILD_TYPE STREQUAL "Sanitize")
-  set(VMC_CONSUMER_CXX_FLAGS "${VMC_SANITIZE_FLAGS}")
+  set(VMC_CONSUMER_CXX_FLAGS "${CMAKE_CXX_FLAGS_SANITIZE}")
   set(VMC_CONSUMER_LINKER_FLAGS "${CMAKE_EXE_LINKER_FLAGS_SANITIZE}")
 endif()
 add_test(NAME VmcInstall.CmakeConsumer
          COMMAND ${CMAKE_COMMAND} -DVMC_BUILD_DIR=${CMAKE_BINARY_DIR} -DVMC_SOURCE_DIR=${CMAKE_SOURCE_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cmake_consumer -DCONSUMER_CXX=${CMAKE_CXX_COMPILER}
+                 -DCMAKE_INSTALL_BINDIR=${CMAKE_INSTALL_BINDIR} -DCMAKE_INSTALL_LIBDIR=${CMAKE_INSTALL_LIBDIR}
+                 -DCMAKE_INSTALL_INCLUDEDIR=${CMAKE_INSTALL_INCLUDEDIR} -DCMAKE_INSTALL_DATADIR=${CMAKE_INSTALL_DATADIR}
                  -DCONSUMER_BUILD_TYPE=${CMAKE_BUILD_TYPE} "-DCONSUMER_CXX_FLAGS=${VMC_CONSUMER_CXX_FLAGS}"
                  "-DCONSUMER_LINKER_FLAGS=${VMC_CONSUMER_LINKER_FLAGS}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install/cmake_consumer_test.cmake)

@@ -2,6 +2,7 @@
 #   VMC_BUILD_DIR      the built tree to install (ctest runs after the build)
 #   VMC_SOURCE_DIR     vmc's sources (for examples/cmake-consumer)
 #   WORK_DIR           scratch folder of this test (emptied first)
+#   CMAKE_INSTALL_BINDIR, _LIBDIR, _INCLUDEDIR, _DATADIR   the build's GNUInstallDirs
 #   CONSUMER_CXX       the compiler vmc was built with
 #   CONSUMER_BUILD_TYPE, CONSUMER_CXX_FLAGS, CONSUMER_LINKER_FLAGS  the same build type and
 #                      sanitizer flags as vmc (a sanitized vmc needs a sanitized program)
@@ -21,7 +22,6 @@ file(REMOVE_RECURSE "${WORK_DIR}")
 set(prefix "${WORK_DIR}/prefix")
 run_step("cmake --install" ${CMAKE_COMMAND} --install "${VMC_BUILD_DIR}" --prefix "${prefix}")
 
-include(GNUInstallDirs)
 foreach(file ${CMAKE_INSTALL_BINDIR}/vmc
              ${CMAKE_INSTALL_LIBDIR}/cmake/vmc/vmcConfig.cmake
              ${CMAKE_INSTALL_LIBDIR}/cmake/vmc/vmcConfigVersion.cmake
@@ -36,7 +36,7 @@ foreach(file ${CMAKE_INSTALL_BINDIR}/vmc
     message(FATAL_ERROR "not installed: ${prefix}/${file}")
   endif()
 endforeach()
-file(GLOB_RECURSE stray_sources RELATIVE "${prefix}" "${prefix}/*.cpp")
+file(GLOB_RECURSE stray_sources RELATIVE "${prefix}" "${prefix}/${CMAKE_INSTALL_INCLUDEDIR}/*.cpp")
 if(stray_sources)
   message(FATAL_ERROR "sources installed with the headers: ${stray_sources}")
 endif()
