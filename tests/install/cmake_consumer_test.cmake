@@ -6,9 +6,9 @@
 #   CONSUMER_CXX       the compiler vmc was built with
 #   CONSUMER_BUILD_TYPE, CONSUMER_CXX_FLAGS, CONSUMER_LINKER_FLAGS  the same build type and
 #                      sanitizer flags as vmc (a sanitized vmc needs a sanitized program)
-# Installs vmc into WORK_DIR/prefix, checks the installed layout and `vmc --version`, then
-# configures, builds and runs the out-of-tree example against that prefix alone; the example
-# checks its own physics and prints PASS.
+# Installs vmc into WORK_DIR/prefix, checks the installed layout, `vmc --version` and the installed
+# CLI on the installed data, then configures, builds and runs the out-of-tree example against that
+# prefix alone; the example checks its own physics and prints PASS.
 
 function(run_step what)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -46,6 +46,23 @@ if(NOT step_output MATCHES "^vmc [0-9]+\\.[0-9]+\\.[0-9]+")
   message(FATAL_ERROR "installed vmc --version printed '${step_output}'")
 endif()
 message(STATUS "installed: ${step_output}")
+
+# The installed CLI on the installed data alone: an example MIMO problem config, and a
+# short knee-bends run on the installed robots (VMC_MODELS_DIR names them: the compiled-in
+# fallback is the source tree while it exists). Exit 1 only says a criterion of the shortened run
+# failed; the run itself must complete.
+set(installed_vmc "${prefix}/${CMAKE_INSTALL_BINDIR}/vmc")
+run_step("installed vmc analyze on the installed configs/two-joint-leg.toml"
+         "${installed_vmc}" analyze --config "${prefix}/${CMAKE_INSTALL_DATADIR}/vmc/configs/two-joint-leg.toml" --json)
+if(NOT step_output MATCHES "\"passivity\"")
+  message(FATAL_ERROR "installed vmc analyze printed no passivity result:\n${step_output}")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} -E env "VMC_MODELS_DIR=${prefix}/${CMAKE_INSTALL_DATADIR}/vmc/robots"
+                        "${installed_vmc}" sim knee-bends --t-end 0.3 --json
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT (rc EQUAL 0 OR rc EQUAL 1) OR NOT out MATCHES "\"complete\":true")
+  message(FATAL_ERROR "installed vmc sim knee-bends on the installed robots (exit ${rc}):\n${out}\n${err}")
+endif()
 
 set(build "${WORK_DIR}/consumer-build")
 run_step("configuring examples/cmake-consumer"
