@@ -13,8 +13,17 @@
 # examples/cmake-consumer is one, built and run by the test VmcInstall.CmakeConsumer.
 include(CMakePackageConfigHelpers)
 
-# Library target -> exported name: vmc_analysis is vmc::analysis.
-set(VMC_EXPORTED_LIBRARIES vmc_io vmc_analysis vmc_config vmc_virtual_models vmc_sweeps vmc_simulation vmc_output vmc_cli_lib)
+# Every library CMakeLists.txt defines (vmc_*) is exported, so a library added later cannot be left
+# out of the export set (which would fail the configure step of whoever links it publicly).
+# Exported name: vmc_analysis is vmc::analysis, vmc_cli_lib is vmc::cli.
+get_property(top_level_targets DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR} PROPERTY BUILDSYSTEM_TARGETS)
+set(VMC_EXPORTED_LIBRARIES "")
+foreach(target IN LISTS top_level_targets)
+  get_target_property(type ${target} TYPE)
+  if(target MATCHES "^vmc_" AND type MATCHES "^(STATIC|SHARED)_LIBRARY$")
+    list(APPEND VMC_EXPORTED_LIBRARIES ${target})
+  endif()
+endforeach()
 foreach(library IN LISTS VMC_EXPORTED_LIBRARIES)
   string(REGEX REPLACE "^vmc_" "" exported_name ${library})
   string(REGEX REPLACE "_lib$" "" exported_name ${exported_name})
@@ -28,7 +37,18 @@ install(TARGETS ${VMC_EXPORTED_LIBRARIES} vmc EXPORT vmcTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
-foreach(folder analysis models virtual_models simulation sweeps io config plots reports cli)
+# The headers of every top-level source folder (a folder added or lifted later is installed too);
+# not the tests', benchmarks', examples' or build folders'.
+file(GLOB top_level_entries LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
+set(VMC_HEADER_FOLDERS "")
+foreach(entry IN LISTS top_level_entries)
+  file(GLOB_RECURSE headers_in_entry ${CMAKE_CURRENT_SOURCE_DIR}/${entry}/*.hpp)
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${entry} AND headers_in_entry
+     AND NOT entry MATCHES "^(tests|benchmarks|examples|scripts|cmake|configs|results|build.*|\\..*)$")
+    list(APPEND VMC_HEADER_FOLDERS ${entry})
+  endif()
+endforeach()
+foreach(folder IN LISTS VMC_HEADER_FOLDERS)
   install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${folder} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/vmc
           FILES_MATCHING PATTERN "*.hpp" PATTERN "robots" EXCLUDE)
 endforeach()
