@@ -90,9 +90,12 @@ gtest_discover_tests(vmc_quadruped_acceptance_tests DISCOVERY_TIMEOUT 60 PROPERT
 # Issue 13 part 4, vmc as a library: installs this build into a temporary prefix, checks the layout
 # and the installed `vmc --version`, then configures, builds and runs examples/cmake-consumer against
 # that prefix (tests/install/cmake_consumer_test.cmake). Label "install"; about a minute on 2 cores.
+# The example gets this build's flags (Eigen's layout and allocator must match on both sides, README).
+set(VMC_CONSUMER_CXX_FLAGS "${CMAKE_CXX_FLAGS}")
+set(VMC_CONSUMER_LINKER_FLAGS "${CMAKE_EXE_LINKER_FLAGS}")
 if(CMAKE_BUILD_TYPE STREQUAL "Sanitize")
-  set(VMC_CONSUMER_CXX_FLAGS "${CMAKE_CXX_FLAGS_SANITIZE}")
-  set(VMC_CONSUMER_LINKER_FLAGS "${CMAKE_EXE_LINKER_FLAGS_SANITIZE}")
+  string(APPEND VMC_CONSUMER_CXX_FLAGS " ${CMAKE_CXX_FLAGS_SANITIZE}")
+  string(APPEND VMC_CONSUMER_LINKER_FLAGS " ${CMAKE_EXE_LINKER_FLAGS_SANITIZE}")
 endif()
 add_test(NAME VmcInstall.CmakeConsumer
          COMMAND ${CMAKE_COMMAND} -DVMC_BUILD_DIR=${CMAKE_BINARY_DIR} -DVMC_SOURCE_DIR=${CMAKE_SOURCE_DIR}
