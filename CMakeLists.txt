@@ -136,10 +136,13 @@ add_library(vmc_simulation ${VMC_SIMULATION_SOURCES})
 target_include_directories(vmc_simulation PUBLIC ${VMC_INCLUDE_ROOT})
 target_link_libraries(vmc_simulation PUBLIC vmc_virtual_models MuJoCo::MuJoCo SUNDIALS::cvode_shared
                       SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared)
-# MJCF robot models: where VMC_MODELS_DIR points at run time, else next to the sources, else where
-# `cmake --install` put them (<prefix>/share/vmc/robots).
+# MJCF robot models: where VMC_MODELS_DIR points at run time, else installed beside the running
+# program (<prefix>/share/vmc/robots from <prefix>/bin), else next to the sources, else under the
+# configured prefix (RobotModel's modelsDirectory()).
+file(RELATIVE_PATH VMC_MODELS_DIR_FROM_BINDIR ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR}/vmc/robots)
 target_compile_definitions(vmc_simulation PRIVATE VMC_DEFAULT_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models/robots"
-                           VMC_INSTALLED_MODELS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/vmc/robots")
+                           VMC_INSTALLED_MODELS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/vmc/robots"
+                           VMC_MODELS_DIR_FROM_BINDIR="${VMC_MODELS_DIR_FROM_BINDIR}")
 
 # Plots (gnuplot-iostream) and reports (tables, JSON, CSV).
 file(GLOB VMC_OUTPUT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plots/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/reports/*.cpp)

@@ -10,10 +10,18 @@
 namespace vmc {
 
 std::string modelsDirectory() {
+  namespace fs = std::filesystem;
   if (const char* env = std::getenv("VMC_MODELS_DIR"); env && *env) return env;
-  // The source tree's copy while it exists (a developer's build); an installed vmc whose source
-  // is gone reads the copy `cmake --install` put under <prefix>/share/vmc/robots.
-  if (std::filesystem::is_directory(VMC_DEFAULT_MODELS_DIR)) return VMC_DEFAULT_MODELS_DIR;
+  // An installed program (<prefix>/bin/vmc) reads the robots installed beside it, whatever prefix
+  // `cmake --install --prefix` chose; a program in the build tree has none there and reads the
+  // source tree's; the configured prefix is the last resort (a program installed elsewhere).
+  std::error_code error;
+  const fs::path executable = fs::read_symlink("/proc/self/exe", error);
+  if (!error) {
+    const fs::path beside = (executable.parent_path() / VMC_MODELS_DIR_FROM_BINDIR).lexically_normal();
+    if (fs::is_directory(beside, error)) return beside.string();
+  }
+  if (fs::is_directory(VMC_DEFAULT_MODELS_DIR, error)) return VMC_DEFAULT_MODELS_DIR;
   return VMC_INSTALLED_MODELS_DIR;
 }
 

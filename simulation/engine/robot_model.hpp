@@ -71,8 +71,9 @@ class RobotModel {
   bool unconstrained_ = false;
 };
 
-/// Directory holding the MJCF models: $VMC_MODELS_DIR if set, else the source tree's models/robots
-/// when it exists, else the installed copy (<prefix>/share/vmc/robots).
+/// Directory holding the MJCF models: $VMC_MODELS_DIR if set, else ../share/vmc/robots from the
+/// running executable's folder when it exists (an installed vmc), else the source tree's
+/// models/robots when it exists, else <configured prefix>/share/vmc/robots.
 std::string modelsDirectory();
 
 /// Scratch space for one evaluator of a RobotModel.

@@ -4,8 +4,8 @@
 #   WORK_DIR           scratch folder of this test (emptied first)
 #   CMAKE_INSTALL_BINDIR, _LIBDIR, _INCLUDEDIR, _DATADIR   the build's GNUInstallDirs
 #   CONSUMER_CXX       the compiler vmc was built with
-#   CONSUMER_BUILD_TYPE, CONSUMER_CXX_FLAGS, CONSUMER_LINKER_FLAGS  the same build type and
-#                      sanitizer flags as vmc (a sanitized vmc needs a sanitized program)
+#   CONSUMER_BUILD_TYPE, CONSUMER_CXX_FLAGS, CONSUMER_LINKER_FLAGS  vmc's build type and flags,
+#                      a sanitizer build's included (Eigen must allocate alike on both sides)
 # Installs vmc into WORK_DIR/prefix, checks the installed layout, `vmc --version` and the installed
 # CLI on the installed data, then configures, builds and runs the out-of-tree example against that
 # prefix alone; the example checks its own physics and prints PASS.
@@ -47,21 +47,34 @@ if(NOT step_output MATCHES "^vmc [0-9]+\\.[0-9]+\\.[0-9]+")
 endif()
 message(STATUS "installed: ${step_output}")
 
-# The installed CLI on the installed data alone: an example MIMO problem config, and a
-# short knee-bends run on the installed robots (VMC_MODELS_DIR names them: the compiled-in
-# fallback is the source tree while it exists). Exit 1 only says a criterion of the shortened run
-# failed; the run itself must complete.
+# The installed CLI on the installed data alone: an example MIMO problem config, and a short
+# knee-bends run, whose robot the installed vmc reads from the robots installed beside it (not the
+# source tree's). Exit 1 only says a criterion of the shortened run failed; the run must complete.
 set(installed_vmc "${prefix}/${CMAKE_INSTALL_BINDIR}/vmc")
 run_step("installed vmc analyze on the installed configs/two-joint-leg.toml"
          "${installed_vmc}" analyze --config "${prefix}/${CMAKE_INSTALL_DATADIR}/vmc/configs/two-joint-leg.toml" --json)
 if(NOT step_output MATCHES "\"passivity\"")
   message(FATAL_ERROR "installed vmc analyze printed no passivity result:\n${step_output}")
 endif()
-execute_process(COMMAND ${CMAKE_COMMAND} -E env "VMC_MODELS_DIR=${prefix}/${CMAKE_INSTALL_DATADIR}/vmc/robots"
-                        "${installed_vmc}" sim knee-bends --t-end 0.3 --json
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT (rc EQUAL 0 OR rc EQUAL 1) OR NOT out MATCHES "\"complete\":true")
-  message(FATAL_ERROR "installed vmc sim knee-bends on the installed robots (exit ${rc}):\n${out}\n${err}")
+function(installed_knee_bends)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env --unset=VMC_MODELS_DIR "${installed_vmc}" sim knee-bends --t-end 0.3 --json
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  set(sim_rc ${rc} PARENT_SCOPE)
+  set(sim_out "${out}" PARENT_SCOPE)
+  set(sim_err "${err}" PARENT_SCOPE)
+endfunction()
+installed_knee_bends()
+if(NOT (sim_rc EQUAL 0 OR sim_rc EQUAL 1) OR NOT sim_out MATCHES "\"complete\":true")
+  message(FATAL_ERROR "installed vmc sim knee-bends (exit ${sim_rc}):\n${sim_out}\n${sim_err}")
+endif()
+# Which copy it read: spoil the installed one, and the installed vmc must fail naming it.
+get_filename_component(real_prefix "${prefix}" REALPATH)
+set(installed_robot "${real_prefix}/${CMAKE_INSTALL_DATADIR}/vmc/robots/spring_turkey.xml")
+file(WRITE "${installed_robot}" "<mujoco")
+installed_knee_bends()
+string(FIND "${sim_err}" "${installed_robot}" named_at)
+if(sim_rc EQUAL 0 OR named_at EQUAL -1)
+  message(FATAL_ERROR "installed vmc did not read its installed robots (exit ${sim_rc}):\n${sim_err}")
 endif()
 
 set(build "${WORK_DIR}/consumer-build")
