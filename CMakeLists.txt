@@ -59,6 +59,9 @@ add_library(vmc_analysis
   analysis/realisability/realisability_report.cpp
   analysis/loci/parameter_locus.cpp
   models/actuators/actuator.cpp
+  models/actuators/actuator_bandwidth.cpp
+  models/linear/joint_units.cpp
+  analysis/lti/state_space_to_tf.cpp
   models/linear/linear_vmc_problem.cpp
   models/linear/chapter8.cpp
 )
@@ -81,6 +84,8 @@ endif()
 add_library(vmc_config
   config/toml_reader.cpp
   config/problem_config.cpp
+  config/actuator_config.cpp
+  config/linear_model_config.cpp
 )
 target_include_directories(vmc_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vmc_config PUBLIC vmc_analysis tomlplusplus::tomlplusplus)

@@ -14,12 +14,15 @@
 
 namespace vmc::cli {
 
-LocusCommand::LocusCommand(CLI::App& parent) {
+LocusCommand::LocusCommand(CLI::App& parent, const std::string& name) : name_(name) {
   app_ = parent.add_subcommand(
-      "locus",
-      "Locus of all closed-loop poles of CL' while one parameter moves, with adaptive steps, break points "
-      "and the parameter values where a pole crosses into the right half plane. Default: w_v from 1 to 60 "
-      "rad/s on the thesis chapter 8 example (Figure 8-4).");
+      name,
+      std::string(name == "rlocus" ? "The same as vmc locus (MATLAB and python-control: rlocus, but over any parameter, not "
+                                     "only a loop gain). "
+                                   : "") +
+          "Locus of all closed-loop poles of CL' while one parameter moves, with adaptive steps, break points "
+          "and the parameter values where a pole crosses into the right half plane. Default: w_v from 1 to 60 "
+          "rad/s on the thesis chapter 8 example (Figure 8-4).");
   flags_ = std::make_unique<ProblemFlags>(*app_);
   app_->add_option("--param", param_, "the parameter that moves: any of the scalar flags, e.g. wv, ks, wn, zn, mr")
       ->capture_default_str();
@@ -53,7 +56,7 @@ int LocusCommand::run() {
   poles_at(from);  // both ends must be valid parameter values: fail before any work
   poles_at(to);
   std::optional<OutputDirectory> out = openOutput(out_dir_);
-  std::optional<OutputDirectory> scratch = openReportScratch(report_, out.has_value(), "locus");
+  std::optional<OutputDirectory> scratch = openReportScratch(report_, out.has_value(), name_);
   LocusOptions options;
   options.from = from;
   options.to = to;
@@ -75,8 +78,8 @@ int LocusCommand::run() {
     folder->writeFile("locus.json", recorded.dump() + "\n");
     writeLocusPlots(*folder, locus, param_);
     folder->commit();
-    if (out) std::cerr << "vmc locus: wrote results and plots to " << out->target().string() << "\n";
-    if (!report_.empty()) finishReport("locus", *folder, report_, scratch.has_value());
+    if (out) std::cerr << "vmc " << name_ << ": wrote results and plots to " << out->target().string() << "\n";
+    if (!report_.empty()) finishReport(name_, *folder, report_, scratch.has_value());
   }
   return 0;
 }

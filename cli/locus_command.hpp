@@ -10,10 +10,12 @@ namespace vmc::cli {
 
 class LocusCommand : public Command {
  public:
-  explicit LocusCommand(CLI::App& parent);
+  /// name "locus", or "rlocus": the same command under the name MATLAB and python-control users know.
+  explicit LocusCommand(CLI::App& parent, const std::string& name = "locus");
   int run() override;
 
  private:
+  std::string name_;
   std::unique_ptr<ProblemFlags> flags_;
   std::string param_ = "wv";
   std::string from_text_ = "1", to_text_ = "60";  ///< parsed in run(): errors name --from / --to

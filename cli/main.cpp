@@ -49,6 +49,10 @@ int run(int argc, char** argv) {
   std::vector<std::unique_ptr<vmc::cli::Command>> commands;
   commands.push_back(std::make_unique<vmc::cli::AnalyzeCommand>(app));
   commands.push_back(std::make_unique<vmc::cli::LocusCommand>(app));
+  // The names MATLAB and python-control users know (README: "MATLAB names").
+  commands.push_back(std::make_unique<vmc::cli::AnalyzeCommand>(app, vmc::cli::AnalyzeCommand::Mode::bode));
+  commands.push_back(std::make_unique<vmc::cli::AnalyzeCommand>(app, vmc::cli::AnalyzeCommand::Mode::sigma));
+  commands.push_back(std::make_unique<vmc::cli::LocusCommand>(app, "rlocus"));
   CLI::App* forces = app.add_subcommand(
       "forces", "Virtual forces to joint torques for the worked mechanisms (thesis ch. 2-3, Zhang 2016)");
   forces->require_subcommand(1);

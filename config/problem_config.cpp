@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <functional>
 #include <set>
 
 #include <toml++/toml.h>
 
+#include "config/linear_model_config.hpp"
 #include "models/linear/chapter8.hpp"
 #include "models/parameter_error.hpp"
 
@@ -37,6 +39,10 @@ const std::vector<ScalarParameter>& scalarParameters() {
       {"mr", 10.0, "robot point mass M_r (kg)", {1e-6, 1e9, false, false, false, "kg"}},
       {"zv", 0.7071, "desired damping ratio zeta_v", {0.0, 1e3, false, false, false, ""}},
       {"wv", 5.0, "desired natural frequency w_v (rad/s)", {1e-3, 1e6, false, false, false, "rad/s"}},
+      {"kv", NAN, "virtual stiffness K_v (N/m or N m/rad), instead of wv and zv (default 0 with bv)",
+       {0.0, 1e21, false, false, false, "N/m"}},
+      {"bv", NAN, "virtual damping B_v (N s/m or N m s/rad), instead of wv and zv (default 0 with kv)",
+       {0.0, 1e21, false, false, false, "N s/m"}},
       {"wb", 10.0, "break frequency w_b for the spreads (rad/s)", {1e-6, 1e9, false, false, false, "rad/s"}},
       {"wenv", INFINITY, "environment roll-off w_env: passivity checked for w <= w_env (rad/s; inf = all)",
        {1e-6, 1e12, false, false, true, "rad/s"}},
@@ -47,18 +53,17 @@ const std::vector<ScalarParameter>& scalarParameters() {
 namespace {
 
 const std::vector<std::string> kActuatorTypes = {"sea", "sea-physical", "ideal", "bandlimited"};
-const std::set<std::string> kSisoOnlyKeys = {"mr", "zv", "wv"};
+const std::set<std::string> kSisoOnlyKeys = {"mr", "zv", "wv", "kv", "bv"};
+const std::vector<std::string> kJointKinds = {"linear", "rotary"};
 
 // MIMO matrices: entries bounded like the scalars they generalise (N/m, N s/m up to 1e12), the
 // mass's eigenvalues like M_r.
 constexpr double kMatrixEntryLimit = 1e12;
-// 1 + K_p derived for sea-physical keeps at least 8 significant digits (see buildActuator).
-constexpr double kMinOnePlusKp = 1e-8;
-// The highest corner frequency a parameter combination may put in the problem (see buildActuator).
-constexpr double kMaxCornerRadS = 1e12;
 const NumberRange kMassEigenvalueRange{1e-6, 1e9, false, false, false, "kg"};
 
 }  // namespace
+
+bool actuatorKeyMatters(const std::string& key, const std::string& type);
 
 void checkActuatorName(const std::string& where, const std::string& type) {
   if (std::find(kActuatorTypes.begin(), kActuatorTypes.end(), type) == kActuatorTypes.end())
@@ -132,19 +137,42 @@ void checkMimoShapes(const MimoMatrices& m, const std::string& prefix) {
                                                     " (symmetric positive definite)");
 }
 
-MimoMatrices readMimo(const toml::table& table, const std::string& prefix) {
+/// The [mimo] matrices; with a [robot] table (robot given) only vm_stiffness and vm_damping, the
+/// robot_* matrices taken from it.
+MimoMatrices readMimo(const toml::table& table, const std::string& prefix, const std::optional<LinearRobot>& robot) {
   TomlTableReader t(table, prefix);
   std::vector<std::string> keys;
   for (const NamedMatrix& f : kMimoMatrices) keys.push_back(f.key);
   t.allowOnly(keys);
   MimoMatrices m;
+  if (robot) m.robot_mass = robot->mass, m.robot_damping = robot->damping, m.robot_stiffness = robot->stiffness;
   for (const NamedMatrix& f : kMimoMatrices) {
     const toml::node* node = table.get(f.key);
-    if (!node) throw ParameterError(prefix + f.key, "is missing (the [mimo] table needs all five matrices)");
+    const bool from_robot = robot && std::string(f.key).rfind("robot_", 0) == 0;
+    if (from_robot && node)
+      throw ParameterError(prefix + f.key, "is given twice: the [robot] table already describes the robot");
+    if (from_robot) continue;
+    if (!node) throw ParameterError(prefix + f.key, std::string("is missing (the [mimo] table needs ") +
+                                                        (robot ? "vm_stiffness and vm_damping)" : "all five matrices)"));
     m.*f.member = readMatrix(*node, prefix + f.key);
   }
   checkMimoShapes(m, prefix);
   return m;
+}
+
+/// A top-level actuator key given as an array (ks = [300.0, 200.0]): element j is joint j's value.
+void mergeKeyArray(std::vector<ActuatorSpec>& specs, const toml::array& array, const std::string& key,
+                   const std::string& field, const std::function<void(ActuatorSpec&, const toml::node&, const std::string&)>& set) {
+  if (array.empty()) throw ParameterError(field, "must not be an empty array (one entry per joint)");
+  if (!specs.empty() && specs.size() != array.size())
+    throw ParameterError(field, "has " + std::to_string(array.size()) + " entries but another per-joint key has " +
+                                    std::to_string(specs.size()) + " (one per joint)");
+  if (specs.empty()) {
+    specs.resize(array.size());
+    for (size_t j = 0; j < specs.size(); ++j) specs[j].prefix = "joint " + std::to_string(j + 1) + ": ";
+  }
+  for (size_t j = 0; j < array.size(); ++j) set(specs[j], array[j], field + "[" + std::to_string(j + 1) + "]");
+  (void)key;
 }
 
 }  // namespace
@@ -159,24 +187,107 @@ void ProblemConfig::mergeFile(const std::string& path) { mergeTable(parseTomlFil
 
 void ProblemConfig::mergeTable(const toml::table& root, const std::string& prefix) {
   TomlTableReader t(root, prefix);
-  std::vector<std::string> keys = {"actuator", "mimo"};
+  std::vector<std::string> keys = {"actuator", "mimo", "joint_kind", "robot"};
   for (const ScalarParameter& p : scalarParameters()) keys.push_back(p.key);
   t.allowOnly(keys);
-  if (const std::optional<std::string> type = t.optionalString("actuator", kActuatorTypes)) actuator = *type;
-  for (const ScalarParameter& p : scalarParameters())
-    if (const std::optional<double> v = t.optionalNumber(p.key, p.range)) values[p.key] = *v;
+  const std::vector<std::string>& keys_per_joint = actuatorParameterKeys();
+  const auto per_joint = [&keys_per_joint](const std::string& k) {
+    return std::find(keys_per_joint.begin(), keys_per_joint.end(), k) != keys_per_joint.end();
+  };
+  const auto check = [](const std::string& key, double v, const std::string& field) {
+    checkScalarValue(scalarParameter(key, field), v, field);
+  };
+  std::vector<ActuatorSpec> specs;
+  if (const toml::node* a = root.get("actuator")) {
+    const toml::array* array = a->as_array();
+    if (array && !array->empty() && (*array)[0].as_table()) {  // [[actuator]] tables
+      for (const toml::table* table : t.tableArray("actuator"))
+        specs.push_back(readActuatorTable(*table, prefix + "[[actuator]] " + std::to_string(specs.size() + 1) + ": ", check));
+    } else if (array) {  // actuator = ["sea", "ideal"]
+      mergeKeyArray(specs, *array, "actuator", t.field("actuator"), [](ActuatorSpec& s, const toml::node& n, const std::string& f) {
+        s.type = tomlNodeString(n, f, kActuatorTypes);
+      });
+    } else {
+      actuator = tomlNodeString(*a, t.field("actuator"), kActuatorTypes);
+    }
+    given["actuator"] = t.field("actuator");
+  }
+  for (const ScalarParameter& p : scalarParameters()) {
+    const toml::node* node = root.get(p.key);
+    if (!node) continue;
+    given[p.key] = t.field(p.key);
+    if (node->as_array() && per_joint(p.key)) {
+      if (!specs.empty() && specs[0].prefix.rfind(prefix + "[[actuator]]", 0) == 0)
+        throw ParameterError(t.field(p.key), "per-joint values go inside the [[actuator]] tables when those are given");
+      mergeKeyArray(specs, *node->as_array(), p.key, t.field(p.key),
+                    [&p, &check](ActuatorSpec& s, const toml::node& n, const std::string& f) {
+                      const double v = tomlNodeNumber(n, f, NumberRange{-1e300, 1e300, false, false, true, ""});
+                      check(p.key, v, f);
+                      s.values[p.key] = v;
+                    });
+      continue;
+    }
+    values[p.key] = tomlNodeNumber(*node, t.field(p.key), p.range);
+  }
+  if (!specs.empty()) joint_actuators = specs;
+  if (const toml::node* kinds = root.get("joint_kind")) {
+    given["joint_kind"] = t.field("joint_kind");
+    joint_kinds.clear();
+    if (const toml::array* array = kinds->as_array()) {
+      if (array->empty()) throw ParameterError(t.field("joint_kind"), "must not be an empty array (one entry per joint)");
+      for (size_t j = 0; j < array->size(); ++j)
+        joint_kinds.push_back(tomlNodeString((*array)[j], t.field("joint_kind") + "[" + std::to_string(j + 1) + "]", kJointKinds) ==
+                                      "rotary" ? JointKind::rotary : JointKind::linear);
+    } else {
+      joint_kinds.push_back(tomlNodeString(*kinds, t.field("joint_kind"), kJointKinds) == "rotary" ? JointKind::rotary
+                                                                                                  : JointKind::linear);
+    }
+  }
+  if (const toml::table* r = t.optionalTable("robot")) robot = readRobotModel(*r, prefix + "robot.");
   // The [mimo] table's keys are named mimo.KEY (or [base] mimo.KEY in a spec).
-  if (const toml::table* m = t.optionalTable("mimo")) mimo = readMimo(*m, prefix + "mimo.");
+  if (const toml::table* m = t.optionalTable("mimo")) mimo = readMimo(*m, prefix + "mimo.", robot);
+  if (robot && robot->joints() > 1 && !mimo)
+    throw ParameterError(prefix + "robot", "has " + std::to_string(robot->joints()) +
+                                               " joints: give the virtual model as mimo.vm_stiffness and mimo.vm_damping");
 }
 
 bool ProblemConfig::affectsProblem(const std::string& key) const {
   if (!values.count(key)) return false;
   if (mimo && kSisoOnlyKeys.count(key)) return false;
   if (key == "wb" || key == "wenv") return false;
-  if ((key == "mm" || key == "bs" || key == "kp" || key == "kd") && actuator != "sea-physical") return false;
-  if (key == "bw" && actuator != "bandlimited") return false;
-  if ((key == "ks" || key == "wn" || key == "zn") && (actuator == "ideal" || actuator == "bandlimited")) return false;
+  if (key == "mr" && robot) return false;
+  if ((key == "wv" || key == "zv") && virtualModelByGains()) return false;
+  if ((key == "kv" || key == "bv") && !virtualModelByGains()) return false;
+  // A per-joint value (ks = [..] or [[actuator]] ks) beats the top-level one on every joint.
+  if (!joint_actuators.empty()) {
+    bool used = false;
+    for (const ActuatorSpec& spec : joint_actuators) {
+      const std::string type = spec.type.empty() ? actuator : spec.type;
+      const bool own = spec.values.count(key) > 0;
+      if (!own && type != "tf" && actuatorKeyMatters(key, type)) used = true;
+    }
+    if (std::find(actuatorParameterKeys().begin(), actuatorParameterKeys().end(), key) != actuatorParameterKeys().end())
+      return used;
+  }
+  return actuatorKeyMatters(key, actuator);
+}
+
+bool actuatorKeyMatters(const std::string& key, const std::string& type) {
+  if (key == "mm" || key == "bs" || key == "kp" || key == "kd") return type == "sea-physical";
+  if (key == "bw") return type == "bandlimited";
+  if (key == "ks" || key == "wn" || key == "zn") return type == "sea" || type == "sea-physical";
   return true;
+}
+
+bool ProblemConfig::virtualModelByGains() const { return !std::isnan(values.at("kv")) || !std::isnan(values.at("bv")); }
+
+void ProblemConfig::checkVirtualModelKeys() const {
+  if (!virtualModelByGains()) return;
+  for (const char* gain : {"kv", "bv"})
+    for (const char* shape : {"wv", "zv"})
+      if (given.count(gain) && given.count(shape))
+        throw ParameterError(given.at(gain), "cannot be combined with " + given.at(shape) +
+                                                 ": give the virtual model either as kv, bv (stiffness, damping) or as wv, zv");
 }
 
 std::map<std::string, double> ProblemConfig::relevantValues() const {
@@ -186,59 +297,43 @@ std::map<std::string, double> ProblemConfig::relevantValues() const {
   return relevant;
 }
 
-namespace {
-ActuatorModel buildActuator(const ProblemConfig& c) {
-  if (c.actuator == "ideal") return idealTorqueSource();
-  if (c.actuator == "bandlimited") return bandlimitedTorqueSource(c["bw"]);
-  if (c.actuator == "sea") return seaNormalized(c["ks"], c["wn"], c["zn"]);
-  // Derived K_p (eq 6.2: w_n^2 = k_s (1 + K_p) / M_m) is stored as K_p and used as 1 + K_p, so
-  // 1 + K_p = M_m w_n^2 / k_s must stay well above round-off of 1: at 9e-19 (M_m = 1e-9 kg on
-  // k_s = 1e12 N/m) it came back as K_p = -1 exactly, an invalid compensator the user never gave.
-  if (std::isnan(c["kp"])) {
-    const double one_plus_kp = c["mm"] * c["wn"] * c["wn"] / c["ks"];
-    if (!(one_plus_kp >= kMinOnePlusKp))
-      throw ParameterError("mm, wn, ks", formatNumber(c["mm"]) + ", " + formatNumber(c["wn"]) + ", " + formatNumber(c["ks"]),
-                           "the derived 1 + K_p = mm wn^2 / ks = " + formatNumber(one_plus_kp) + " must be >= " +
-                               formatNumber(kMinOnePlusKp) + " (or give kp)");
-  }
-  // B_s > 0 makes K(s) = k_s + B_s s, and Z improper, with its corner at w = k_s / B_s: a B_s of
-  // 1e-300 put a root near 1e301 rad/s, where the frequency search overflows. Keep the corner
-  // inside the analysed band (<= 1e12 rad/s, the wenv limit), or B_s = 0 exactly.
-  if (c["bs"] > 0.0 && !(c["ks"] / c["bs"] <= kMaxCornerRadS))
-    throw ParameterError("bs", formatNumber(c["bs"]),
-                         "with ks = " + formatNumber(c["ks"]) + " the spring's corner ks / bs = " +
-                             formatNumber(c["ks"] / c["bs"]) + " rad/s must be <= " + formatNumber(kMaxCornerRadS) +
-                             " (bs >= ks * 1e-12, or bs = 0)");
-  SeaPhysicalParameters p = seaPhysicalFromNormalized(c["ks"], c["wn"], c["zn"], c["mm"]);
-  p.spring_damping_n_s_per_m = c["bs"];
-  if (!std::isnan(c["kp"])) p.compensator_kp = c["kp"];
-  if (!std::isnan(c["kd"])) p.compensator_kd_s = c["kd"];
-  // Likewise the compensator 1 + K_c(s) = (1 + K_p) + K_d s has its zero at (1 + K_p) / K_d: a
-  // K_d of 1e-300 put it at 5e300 rad/s. Derived K_p and K_d keep it at w_n / (2 zeta_n) <= 5e11;
-  // a given K_p with a derived K_d may not.
-  const double one_plus_kp = 1.0 + p.compensator_kp;
-  if (p.compensator_kd_s > 0.0 && !(one_plus_kp / p.compensator_kd_s <= kMaxCornerRadS))
-    throw ParameterError(std::isnan(c["kd"]) ? "kd (derived: 2 zn wn mm / ks)" : "kd", formatNumber(p.compensator_kd_s),
-                         "the compensator's corner (1 + kp) / kd = " + formatNumber(one_plus_kp / p.compensator_kd_s) +
-                             " rad/s must be <= " + formatNumber(kMaxCornerRadS) + " (or kd = 0)");
-  return seaPhysical(p);
-}
-}  // namespace
-
 LinearVmcProblem ProblemConfig::build() const {
   for (const ScalarParameter& p : scalarParameters()) checkScalarValue(p, values.at(p.key));
   checkActuatorName("actuator", actuator);
+  checkVirtualModelKeys();
   LinearVmcProblem problem;
   if (mimo) {
     problem.robot = {mimo->robot_mass, mimo->robot_damping, mimo->robot_stiffness};
     problem.virtual_model = {mimo->vm_stiffness, mimo->vm_damping};
   } else {
-    Chapter8Parameters c8;
-    c8.mr = values.at("mr"), c8.zv = values.at("zv"), c8.wv = values.at("wv");
-    problem.robot = pointMassRobot(c8.mr);
-    problem.virtual_model = chapter8VirtualModel(c8);
+    problem.robot = robot ? *robot : pointMassRobot(values.at("mr"));
+    if (virtualModelByGains()) {
+      const auto gain = [this](const char* key) { return std::isnan(values.at(key)) ? 0.0 : values.at(key); };
+      problem.virtual_model = {Eigen::MatrixXd::Constant(1, 1, gain("kv")), Eigen::MatrixXd::Constant(1, 1, gain("bv"))};
+    } else {
+      // eq 8.3 on the robot's mass: the point mass M_r, or the mass of the user's one-joint robot
+      Chapter8Parameters c8;
+      c8.mr = problem.robot.mass(0, 0), c8.zv = values.at("zv"), c8.wv = values.at("wv");
+      problem.virtual_model = chapter8VirtualModel(c8);
+    }
   }
-  problem.actuators.assign(problem.robot.joints() > 0 ? problem.robot.joints() : 1, buildActuator(*this));
+  const int n = problem.robot.joints() > 0 ? problem.robot.joints() : 1;
+  const auto count_error = [n](const std::string& field, size_t count, const std::string& what) {
+    return ParameterError(field, "gives " + std::to_string(count) + " " + what + " but the robot has " + std::to_string(n) +
+                                     " joints (give one for all, or one per joint)");
+  };
+  if (joint_actuators.empty()) {
+    problem.actuators.assign(n, buildActuator(ActuatorSpec{}, actuator, values));
+  } else {
+    if (joint_actuators.size() != 1 && static_cast<int>(joint_actuators.size()) != n)
+      throw count_error(given.count("actuator") ? given.at("actuator") : "actuator", joint_actuators.size(), "actuators");
+    for (int j = 0; j < n; ++j)
+      problem.actuators.push_back(buildActuator(joint_actuators[joint_actuators.size() == 1 ? 0 : j], actuator, values));
+  }
+  if (joint_kinds.size() > 1 && static_cast<int>(joint_kinds.size()) != n)
+    throw count_error(given.count("joint_kind") ? given.at("joint_kind") : "joint_kind", joint_kinds.size(), "joint kinds");
+  problem.joint_kinds.assign(n, joint_kinds.empty() ? JointKind::linear : joint_kinds[0]);
+  if (joint_kinds.size() > 1) problem.joint_kinds = joint_kinds;
   problem.validate();
   return problem;
 }

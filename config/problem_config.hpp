@@ -14,6 +14,7 @@
 
 #include <Eigen/Dense>
 
+#include "config/actuator_config.hpp"
 #include "config/toml_reader.hpp"
 #include "models/linear/linear_vmc_problem.hpp"
 
@@ -41,8 +42,19 @@ struct MimoMatrices {
 
 struct ProblemConfig {
   std::map<std::string, double> values;  ///< every key of scalarParameters()
-  std::string actuator = "sea";          ///< sea | sea-physical | ideal | bandlimited
+  std::string actuator = "sea";          ///< sea | sea-physical | ideal | bandlimited (tf only per joint)
   std::optional<MimoMatrices> mimo;      ///< replaces the point mass and chapter-8 virtual model
+  /// Per-joint actuators ([[actuator]] tables or per-key arrays): empty = `actuator` and `values` for
+  /// every joint; one entry applies to every joint; else one per joint.
+  std::vector<ActuatorSpec> joint_actuators;
+  /// Per-joint kinds (joint_kind): empty = every joint linear; one entry applies to every joint.
+  std::vector<JointKind> joint_kinds;
+  /// The user's own robot ([robot] as num/den or A, B, C, D): replaces the point mass M_r (one
+  /// joint) or the mimo.robot_* matrices.
+  std::optional<LinearRobot> robot;
+  /// The keys the user set, each with its name as written ("--wv", "wv", "[base] wv"), so that a
+  /// conflict (kv with wv) names both.
+  std::map<std::string, std::string> given;
 
   double operator[](const std::string& key) const { return values.at(key); }
   /// Defaults of thesis chapter 8.
@@ -54,6 +66,10 @@ struct ProblemConfig {
   void mergeTable(const toml::table& table, const std::string& prefix);
   /// Builds and validates the problem; throws ParameterError.
   LinearVmcProblem build() const;
+  /// True when the virtual model is given by stiffness and damping (kv, bv) rather than wv, zv.
+  bool virtualModelByGains() const;
+  /// Throws ParameterError naming both keys when kv/bv and wv/zv are both given.
+  void checkVirtualModelKeys() const;
   /// True where the key changes the problem as built from this config (false: wv with MIMO matrices).
   bool affectsProblem(const std::string& key) const;
   /// The values that matter for this problem (what a report should list): those that affect it,

@@ -19,6 +19,11 @@ constexpr double kPi = 3.14159265358979323846;
 
 double db(double magnitude) { return 20.0 * std::log10(magnitude); }
 
+/// Entry (1,1)'s units (impulse response, Z): joint 1's kind.
+JointUnits firstJointUnits(const LinearVmcProblem& p) {
+  return jointUnits(p.joint_kinds.empty() ? JointKind::linear : p.joint_kinds[0]);
+}
+
 std::string number(double v, int precision = 6) {
   std::ostringstream s;
   s.precision(precision);
@@ -31,15 +36,27 @@ std::vector<double> phaseDeg(const std::vector<double>& w, const std::vector<Com
   return bode(w, values).phase_deg;
 }
 
-std::vector<double> plotGrid(const LinearVmcProblem& p) {
+}  // namespace
+
+std::vector<double> plotGrid(const LinearVmcProblem& p, const FrequencyGridOptions& options) {
   const std::vector<Complex> roots = characteristicRoots(p);
   FrequencyRange range = defaultSearchRange(roots);
   // Plots: a decade beyond the dynamics on each side shows the asymptotes; at least the thesis's
   // 0.1 to 1000 rad/s of Figures 6-3 and 8-1 to 8-3.
   range.lo_rad_s = std::min(range.lo_rad_s * 10.0, 0.1);
   range.hi_rad_s = std::max(range.hi_rad_s / 100.0, 1e3);
-  return searchGrid(range, roots, 600);
+  if (!std::isnan(options.w_min_rad_s)) range.lo_rad_s = options.w_min_rad_s;
+  if (!std::isnan(options.w_max_rad_s)) range.hi_rad_s = options.w_max_rad_s;
+  if (options.points <= 0) return searchGrid(range, roots, 600);
+  // Exactly `points` log-spaced frequencies, as MATLAB's bode(sys, logspace(...)): no resonance seeding.
+  std::vector<double> w(options.points);
+  const double a = std::log10(range.lo_rad_s), b = std::log10(range.hi_rad_s);
+  for (int k = 0; k < options.points; ++k)
+    w[k] = options.points == 1 ? range.lo_rad_s : std::pow(10.0, a + (b - a) * k / (options.points - 1));
+  return w;
 }
+
+namespace {
 
 struct Range {
   double lo = HUGE_VAL, hi = -HUGE_VAL;
@@ -53,8 +70,10 @@ struct FrequencyExtents {
   Range cl_phase_deg, cla_phase_deg;
 };
 
-FrequencyExtents writeFrequencyTable(const OutputDirectory& out, const LinearVmcProblem& p) {
-  const std::vector<double> w = plotGrid(p);
+}  // namespace
+
+FrequencyTable analysisFrequencyTable(const LinearVmcProblem& p, const FrequencyGridOptions& options) {
+  const std::vector<double> w = plotGrid(p, options);
   std::vector<Complex> g, z, vm, vma, cl, cla;
   std::vector<Row> rows;
   for (double wi : w) {
@@ -75,16 +94,23 @@ FrequencyExtents writeFrequencyTable(const OutputDirectory& out, const LinearVmc
   const std::vector<std::vector<double>> phases = {phaseDeg(w, g), phaseDeg(w, z), phaseDeg(w, vm),
                                                    phaseDeg(w, vma), phaseDeg(w, cl), phaseDeg(w, cla)};
   const int phase_columns[] = {2, 4, 7, 10, 13, 16};
-  FrequencyExtents e;
-  for (size_t k = 0; k < rows.size(); ++k) {
+  FrequencyTable t;
+  for (size_t k = 0; k < rows.size(); ++k)
     for (int i = 0; i < 6; ++i) rows[k][phase_columns[i]] = phases[i][k];
-    e.cl_phase_deg.add(phases[4][k]), e.cla_phase_deg.add(phases[5][k]);
-  }
-  writeCsv(out, "frequency.csv",
-           {"w_rad_s", "G_db", "G_deg", "Z_db", "Z_deg", "VM_smax_db", "VM_smin_db", "VM11_deg", "VMa_smax_db",
-            "VMa_smin_db", "VMa11_deg", "CL_smax_db", "CL_smin_db", "CL11_deg", "CLa_smax_db", "CLa_smin_db",
-            "CLa11_deg", "T_smax", "inv_E_smax", "herm_min_eig", "herm_min_eig_normalized", "T_smax_db", "inv_E_smax_db"},
-           rows);
+  t.header = {"w_rad_s", "G_db", "G_deg", "Z_db", "Z_deg", "VM_smax_db", "VM_smin_db", "VM11_deg", "VMa_smax_db",
+              "VMa_smin_db", "VMa11_deg", "CL_smax_db", "CL_smin_db", "CL11_deg", "CLa_smax_db", "CLa_smin_db",
+              "CLa11_deg", "T_smax", "inv_E_smax", "herm_min_eig", "herm_min_eig_normalized", "T_smax_db", "inv_E_smax_db"};
+  t.rows = std::move(rows);
+  return t;
+}
+
+namespace {
+
+FrequencyExtents writeFrequencyTable(const OutputDirectory& out, const LinearVmcProblem& p, const FrequencyGridOptions& options) {
+  const FrequencyTable t = analysisFrequencyTable(p, options);
+  FrequencyExtents e;
+  for (const Row& row : t.rows) e.cl_phase_deg.add(row[13]), e.cla_phase_deg.add(row[16]);
+  writeCsv(out, "frequency.csv", t.header, t.rows);
   return e;
 }
 
@@ -114,7 +140,8 @@ void writeImpulseTable(const OutputDirectory& out, const LinearVmcProblem& p, co
   const TimeResponse cla = impulseResponse(actualClosedLoopSystem(p), t_end, samples);
   std::vector<Row> rows;
   for (size_t k = 0; k < cl.t_s.size(); ++k) rows.push_back({cl.t_s[k], cl.y[k](0, 0), cla.y[k](0, 0)});
-  writeCsv(out, "impulse.csv", {"t_s", "CL11_m_per_Ns", "CLa11_m_per_Ns"}, rows);
+  const std::string unit = firstJointUnits(p).csv_suffix + "s";  // m_per_Ns or rad_per_Nms
+  writeCsv(out, "impulse.csv", {"t_s", "CL11_" + unit, "CLa11_" + unit}, rows);
 }
 
 void writeRoots(const OutputDirectory& out, const std::string& name, const std::vector<Complex>& roots) {
@@ -183,7 +210,7 @@ AnalysisFigures analysisFigures(const LinearVmcProblem& p, const RealisabilityRe
   AnalysisFigures a;
   a.actuator = {"actuator_bode",
                 {{"Actuator G(s) (desired to actual torque) and Z(s) (output impedance), eqs 6.2–6.3", w, "magnitude (dB)",
-                  true, false, {line(f, 1, 2, "|G|", "lines lw 2 " + kDesired), line(f, 1, 4, "|Z| (dB re 1 N/m)", "lines lw 2 " + kActual)}, ""},
+                  true, false, {line(f, 1, 2, "|G|", "lines lw 2 " + kDesired), line(f, 1, 4, "|Z| (dB re 1 " + firstJointUnits(p).stiffness + ")", "lines lw 2 " + kActual)}, ""},
                  {"", w, "phase (°)", true, false,
                   {line(f, 1, 3, "phase G", "lines lw 2 " + kDesired), line(f, 1, 5, "phase Z", "lines lw 2 " + kActual)}, "set ytics 45"}}};
   Panel vm_mag{"Virtual model VM against realised VM′ = G VM − Z (7.4)", w, mag, true, false,
@@ -221,7 +248,7 @@ AnalysisFigures analysisFigures(const LinearVmcProblem& p, const RealisabilityRe
   a.passivity = {"passivity_phase", siso ? std::vector<Panel>{phase, herm} : std::vector<Panel>{herm}};
   a.impulse = {"impulse",
                {{"Impulse responses of CL and CL′ (entry 1,1), over 5/|Re p| of the slowest pole", "t (s)",
-                 "position per impulse (m/(N s))", false, false,
+                 "position per impulse (" + firstJointUnits(p).impulse_response + ")", false, false,
                  {line("impulse.csv", 1, 2, "CL", "lines lw 2 " + kDesired),
                   line("impulse.csv", 1, 3, "CL′", "lines lw 2 dt 2 " + kActual)}, ""}}};
   Panel pz{"Poles (×) and zeros (○) of CL (blue) and CL′ (red)", "Re (rad/s)", "Im (rad/s)", false, false, {},
@@ -262,8 +289,8 @@ Figure compositeFigure(const AnalysisFigures& a, const std::map<std::string, dou
 }  // namespace
 
 void writeAnalysisPlots(const OutputDirectory& out, const LinearVmcProblem& p, const RealisabilityReport& r,
-                        const std::map<std::string, double>& parameters) {
-  const FrequencyExtents extents = writeFrequencyTable(out, p);
+                        const std::map<std::string, double>& parameters, const FrequencyGridOptions& grid) {
+  const FrequencyExtents extents = writeFrequencyTable(out, p, grid);
   writeImpulseTable(out, p, r);
   writeRoots(out, "poles_cl.csv", r.cl_poles);
   writeRoots(out, "poles_cl_actual.csv", r.cl_actual_poles);

@@ -4,6 +4,7 @@
 #include <map>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -12,10 +13,19 @@
 
 namespace vmc {
 
-nlohmann::json analysisJson(const RealisabilityReport& r, const std::map<std::string, double>& parameters,
-                            const std::string& actuator);
-void printAnalysisTable(std::ostream& out, const RealisabilityReport& r,
-                        const std::map<std::string, double>& parameters, const std::string& actuator);
+/// What the report says beside the results: the parameters that matter, the actuator name, the
+/// problem (its per-joint actuators and joint kinds) and the checks --require named.
+struct AnalysisContext {
+  std::map<std::string, double> parameters;
+  std::string actuator;
+  const LinearVmcProblem* problem = nullptr;
+  std::vector<std::string> required;
+};
+
+nlohmann::json analysisJson(const RealisabilityReport& r, const AnalysisContext& context);
+void printAnalysisTable(std::ostream& out, const RealisabilityReport& r, const AnalysisContext& context);
+/// True when every check in context.required holds.
+bool requirementsMet(const RealisabilityReport& r, const AnalysisContext& context);
 
 nlohmann::json locusJson(const Locus& locus, const std::string& param, double from, double to);
 void printLocusTable(std::ostream& out, const Locus& locus, const std::string& param, double from, double to);

@@ -209,6 +209,24 @@ Extremum gridMinEigenvalue(const PreparedProblem& pp, double w_env) {
       grid);
 }
 
+/// min of lambda_min(H) over the bounded search range (clipped to w_env) on the pole-seeded grid, polished.
+Extremum boundedMinEigenvalue(const PreparedProblem& pp, double w_env, double& lo, double& hi) {
+  FrequencyRange range = pp.searchRange();
+  range.hi_rad_s = std::min(range.hi_rad_s, w_env);
+  range.lo_rad_s = std::min(range.lo_rad_s, range.hi_rad_s * 1e-3);
+  lo = range.lo_rad_s, hi = range.hi_rad_s;
+  const LinearVmcProblem& p = pp.problem();
+  return minimize(
+      [&p](double w) {
+        try {
+          return hermitianPartMinEigenvalue(p, w);
+        } catch (const std::domain_error&) {
+          return -HUGE_VAL;
+        }
+      },
+      searchGrid(range, pp.characteristicRoots()));
+}
+
 /// Degree of the numerator of Re Y for this problem's structure, not its values: a leading
 /// coefficient that vanishes at a passivity boundary must stay a coefficient (else the margin
 /// would jump there), while one that vanishes for every parameter value (real parts that cancel
@@ -303,6 +321,10 @@ PassivityResult passivityTest(const PreparedProblem& pp, double w_env) {
   r.min_eig_w_rad_s = lowest.w_rad_s;
   r.fail_bands = clipTo(failBands(pp), w_env);
   r.pass = r.stable && r.fail_bands.empty();
+  const Extremum bounded = boundedMinEigenvalue(pp, w_env, r.bounded_lo_rad_s, r.bounded_hi_rad_s);
+  r.bounded_min_eig = bounded.value;
+  r.bounded_min_eig_w_rad_s = bounded.w_rad_s;
+  r.infimum_at_infinity = std::isinf(w_env) && (std::isinf(r.min_eig_w_rad_s) || bounded.w_rad_s >= r.bounded_hi_rad_s * (1 - 1e-9));
   return r;
 }
 

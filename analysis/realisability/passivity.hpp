@@ -41,6 +41,16 @@ struct PassivityResult {
   /// rad/s, exact edges (see above); 0 as lower end: the band reaches w -> 0; +inf as upper end:
   /// still active as w -> infinity.
   std::vector<std::pair<double, double>> fail_bands;
+  /// Where the port is passive, min_eig is usually 0 approached as w -> 0 or w -> infinity (every
+  /// Y = s CL' has H -> 0 there), which says nothing about how close it comes inside the band. So the
+  /// smallest lambda_min(H) over the bounded search range (prepared_problem.hpp: two decades below the
+  /// slowest root to three above the fastest, clipped to w_env) is reported too, with where it is.
+  double bounded_min_eig = 0.0;
+  double bounded_min_eig_w_rad_s = 0.0;
+  double bounded_lo_rad_s = 0.0, bounded_hi_rad_s = 0.0;  ///< that range
+  /// The infimum over all w is approached as w -> infinity (min_eig_w = +inf, or the bounded minimum
+  /// sits at the range's upper end with w_env infinite).
+  bool infimum_at_infinity = false;
 };
 
 /// w_env = +inf checks every frequency (7.7); a finite w_env checks w <= w_env (7.9).

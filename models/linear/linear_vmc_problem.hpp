@@ -6,6 +6,7 @@
 #include <Eigen/Dense>
 
 #include "models/actuators/actuator.hpp"
+#include "models/linear/joint_units.hpp"
 
 namespace vmc {
 
@@ -27,6 +28,7 @@ struct LinearVmcProblem {
   LinearRobot robot;
   LinearVirtualModel virtual_model;
   std::vector<ActuatorModel> actuators;  ///< one per joint, acting on that joint alone (G, Z diagonal)
+  std::vector<JointKind> joint_kinds;    ///< one per joint (units only; empty: every joint linear)
 
   int joints() const { return robot.joints(); }
   /// Throws ParameterError naming the first inconsistent field (sizes, definiteness).
