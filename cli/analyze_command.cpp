@@ -108,7 +108,7 @@ FrequencyGridOptions AnalyzeCommand::gridOptions() const {
 
 std::vector<std::string> AnalyzeCommand::requirements() const {
   std::vector<std::string> names;
-  if (!app_->count("--require")) return names;
+  if (mode_ != Mode::analyze || !app_->count("--require")) return names;
   std::stringstream list(require_);
   std::string name;
   while (std::getline(list, name, ',')) {

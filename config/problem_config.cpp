@@ -198,15 +198,18 @@ void ProblemConfig::mergeTable(const toml::table& root, const std::string& prefi
     checkScalarValue(scalarParameter(key, field), v, field);
   };
   std::vector<ActuatorSpec> specs;
+  std::string specs_field;
   if (const toml::node* a = root.get("actuator")) {
     const toml::array* array = a->as_array();
     if (array && !array->empty() && (*array)[0].as_table()) {  // [[actuator]] tables
       for (const toml::table* table : t.tableArray("actuator"))
         specs.push_back(readActuatorTable(*table, prefix + "[[actuator]] " + std::to_string(specs.size() + 1) + ": ", check));
+      specs_field = prefix + "[[actuator]]";
     } else if (array) {  // actuator = ["sea", "ideal"]
       mergeKeyArray(specs, *array, "actuator", t.field("actuator"), [](ActuatorSpec& s, const toml::node& n, const std::string& f) {
         s.type = tomlNodeString(n, f, kActuatorTypes);
       });
+      specs_field = t.field("actuator");
     } else {
       actuator = tomlNodeString(*a, t.field("actuator"), kActuatorTypes);
     }
@@ -225,11 +228,12 @@ void ProblemConfig::mergeTable(const toml::table& root, const std::string& prefi
                       check(p.key, v, f);
                       s.values[p.key] = v;
                     });
+      if (specs_field.empty()) specs_field = t.field(p.key);
       continue;
     }
     values[p.key] = tomlNodeNumber(*node, t.field(p.key), p.range);
   }
-  if (!specs.empty()) joint_actuators = specs;
+  if (!specs.empty()) joint_actuators = specs, joint_actuators_field = specs_field;
   if (const toml::node* kinds = root.get("joint_kind")) {
     given["joint_kind"] = t.field("joint_kind");
     joint_kinds.clear();
@@ -326,7 +330,7 @@ LinearVmcProblem ProblemConfig::build() const {
     problem.actuators.assign(n, buildActuator(ActuatorSpec{}, actuator, values));
   } else {
     if (joint_actuators.size() != 1 && static_cast<int>(joint_actuators.size()) != n)
-      throw count_error(given.count("actuator") ? given.at("actuator") : "actuator", joint_actuators.size(), "actuators");
+      throw count_error(joint_actuators_field.empty() ? "actuator" : joint_actuators_field, joint_actuators.size(), "actuators");
     for (int j = 0; j < n; ++j)
       problem.actuators.push_back(buildActuator(joint_actuators[joint_actuators.size() == 1 ? 0 : j], actuator, values));
   }

@@ -47,6 +47,7 @@ struct ProblemConfig {
   /// Per-joint actuators ([[actuator]] tables or per-key arrays): empty = `actuator` and `values` for
   /// every joint; one entry applies to every joint; else one per joint.
   std::vector<ActuatorSpec> joint_actuators;
+  std::string joint_actuators_field;  ///< the key that gave them, as written ("ks", "[[actuator]]")
   /// Per-joint kinds (joint_kind): empty = every joint linear; one entry applies to every joint.
   std::vector<JointKind> joint_kinds;
   /// The user's own robot ([robot] as num/den or A, B, C, D): replaces the point mass M_r (one

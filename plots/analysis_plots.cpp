@@ -47,6 +47,7 @@ std::vector<double> plotGrid(const LinearVmcProblem& p, const FrequencyGridOptio
   range.hi_rad_s = std::max(range.hi_rad_s / 100.0, 1e3);
   if (!std::isnan(options.w_min_rad_s)) range.lo_rad_s = options.w_min_rad_s;
   if (!std::isnan(options.w_max_rad_s)) range.hi_rad_s = options.w_max_rad_s;
+  if (!(range.hi_rad_s > range.lo_rad_s)) return {range.lo_rad_s, range.hi_rad_s};  // the caller refuses it
   if (options.points <= 0) return searchGrid(range, roots, 600);
   // Exactly `points` log-spaced frequencies, as MATLAB's bode(sys, logspace(...)): no resonance seeding.
   std::vector<double> w(options.points);

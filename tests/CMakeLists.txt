@@ -14,6 +14,7 @@ file(GLOB VMC_TEST_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/simulation/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/plots/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/config/*.cpp
 )
 add_executable(vmc_tests ${VMC_TEST_SOURCES})
 target_link_libraries(vmc_tests PRIVATE vmc_cli_lib GTest::gtest_main)
@@ -27,6 +28,13 @@ target_compile_definitions(vmc_cli_tests PRIVATE VMC_BINARY="$<TARGET_FILE:vmc>"
                                                   VMC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(vmc_cli_tests vmc)
 gtest_discover_tests(vmc_cli_tests DISCOVERY_TIMEOUT 60)
+
+# Issue 13 part 1: the analysis in the user's terms (verdict, --require, kv/bv, ranges, aliases, per joint).
+add_executable(vmc_problem_cli_tests cli/problem_cli_test.cpp)
+target_link_libraries(vmc_problem_cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(vmc_problem_cli_tests PRIVATE VMC_BINARY="$<TARGET_FILE:vmc>" VMC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(vmc_problem_cli_tests vmc)
+gtest_discover_tests(vmc_problem_cli_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(vmc_sim_cli_tests cli/sim_cli_test.cpp)
 target_link_libraries(vmc_sim_cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
