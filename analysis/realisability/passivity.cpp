@@ -191,12 +191,19 @@ Extremum sisoMinEigenvalue(const PreparedProblem& pp, double w_env) {
   return best;
 }
 
-Extremum gridMinEigenvalue(const PreparedProblem& pp, double w_env) {
+/// The bounded search range of the grid test: the problem's, clipped to w_env (three decades kept).
+FrequencyRange boundedRange(const PreparedProblem& pp, double w_env) {
+  if (std::isinf(w_env)) return pp.searchRange();
   FrequencyRange range = pp.searchRange();
   range.hi_rad_s = std::min(range.hi_rad_s, w_env);
   range.lo_rad_s = std::min(range.lo_rad_s, range.hi_rad_s * 1e-3);
+  return range;
+}
+
+/// min of lambda_min(H) over boundedRange on the pole-seeded grid, polished.
+Extremum gridMinEigenvalue(const PreparedProblem& pp, double w_env) {
   const std::vector<double> grid =
-      std::isinf(w_env) ? pp.searchGrid() : searchGrid(range, pp.characteristicRoots());
+      std::isinf(w_env) ? pp.searchGrid() : searchGrid(boundedRange(pp, w_env), pp.characteristicRoots());
   const LinearVmcProblem& p = pp.problem();
   return minimize(
       [&p](double w) {
@@ -207,24 +214,6 @@ Extremum gridMinEigenvalue(const PreparedProblem& pp, double w_env) {
         }
       },
       grid);
-}
-
-/// min of lambda_min(H) over the bounded search range (clipped to w_env) on the pole-seeded grid, polished.
-Extremum boundedMinEigenvalue(const PreparedProblem& pp, double w_env, double& lo, double& hi) {
-  FrequencyRange range = pp.searchRange();
-  range.hi_rad_s = std::min(range.hi_rad_s, w_env);
-  range.lo_rad_s = std::min(range.lo_rad_s, range.hi_rad_s * 1e-3);
-  lo = range.lo_rad_s, hi = range.hi_rad_s;
-  const LinearVmcProblem& p = pp.problem();
-  return minimize(
-      [&p](double w) {
-        try {
-          return hermitianPartMinEigenvalue(p, w);
-        } catch (const std::domain_error&) {
-          return -HUGE_VAL;
-        }
-      },
-      searchGrid(range, pp.characteristicRoots()));
 }
 
 /// Degree of the numerator of Re Y for this problem's structure, not its values: a leading
@@ -321,7 +310,10 @@ PassivityResult passivityTest(const PreparedProblem& pp, double w_env) {
   r.min_eig_w_rad_s = lowest.w_rad_s;
   r.fail_bands = clipTo(failBands(pp), w_env);
   r.pass = r.stable && r.fail_bands.empty();
-  const Extremum bounded = boundedMinEigenvalue(pp, w_env, r.bounded_lo_rad_s, r.bounded_hi_rad_s);
+  // Several joints: the grid minimum above is already over the bounded range.
+  const Extremum bounded = pp.isSiso() ? gridMinEigenvalue(pp, w_env) : lowest;
+  const FrequencyRange range = boundedRange(pp, w_env);
+  r.bounded_lo_rad_s = range.lo_rad_s, r.bounded_hi_rad_s = range.hi_rad_s;
   r.bounded_min_eig = bounded.value;
   r.bounded_min_eig_w_rad_s = bounded.w_rad_s;
   r.infimum_at_infinity = std::isinf(w_env) && (std::isinf(r.min_eig_w_rad_s) || bounded.w_rad_s >= r.bounded_hi_rad_s * (1 - 1e-9));

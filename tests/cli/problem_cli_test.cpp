@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_support.hpp"
+#include "../config/two_joint_fixture.hpp"
 
 namespace {
 
@@ -122,14 +123,7 @@ TEST(SeaEquivalent, PhysicalSeaReportsBandwidthAndNormalizedParameters) {
             std::string::npos);
 }
 
-const std::string kTwoJoints = R"(
-[mimo]
-robot_mass = [[2.0, 0.0], [0.0, 1.0]]
-robot_damping = [[0.0, 0.0], [0.0, 0.0]]
-robot_stiffness = [[0.0, 0.0], [0.0, 0.0]]
-vm_stiffness = [[50.0, 0.0], [0.0, 20.0]]
-vm_damping = [[10.0, 0.0], [0.0, 5.0]]
-)";
+const std::string kTwoJoints = vmc_test::kTwoJointMimo;
 
 TEST(PerJoint, ActuatorsAndKindsReachTheReportAndCsv) {
   const fs::path cfg = writeConfig("perjoint.toml", "joint_kind = [\"rotary\", \"linear\"]\nks = [300.0, 50.0]\n" + kTwoJoints);

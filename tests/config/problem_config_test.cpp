@@ -8,6 +8,7 @@
 #include <toml++/toml.h>
 
 #include "analysis/realisability/realisability_report.hpp"
+#include "two_joint_fixture.hpp"
 #include "config/problem_config.hpp"
 #include "models/linear/chapter8.hpp"
 
@@ -30,14 +31,7 @@ std::string buildError(const std::string& text) {
   return "";
 }
 
-const char* kTwoJoints = R"(
-[mimo]
-robot_mass = [[2.0, 0.0], [0.0, 1.0]]
-robot_damping = [[0.0, 0.0], [0.0, 0.0]]
-robot_stiffness = [[0.0, 0.0], [0.0, 0.0]]
-vm_stiffness = [[50.0, 0.0], [0.0, 20.0]]
-vm_damping = [[10.0, 0.0], [0.0, 5.0]]
-)";
+const char* const kTwoJoints = vmc_test::kTwoJointMimo;
 
 TEST(VirtualModelGains, KvBvGiveTheSameProblemAsTheirWvZv) {
   const double kv = 10.0 * 5.0 * 5.0, bv = 2.0 * 0.7071 * 5.0 * 10.0;  // eq 8.3 at the defaults
