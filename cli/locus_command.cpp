@@ -1,5 +1,6 @@
 #include "cli/locus_command.hpp"
 
+#include <cmath>
 #include <iostream>
 #include <sstream>
 
@@ -40,7 +41,11 @@ int LocusCommand::run() {
   if (app_->count("--report")) checkReportTarget("--report", report_);
   const ProblemConfig base = flags_->resolve();
   const ScalarParameter& moving = scalarParameter(param_, "--param");
-  if (!base.affectsProblem(param_))
+  ProblemConfig probe = base;  // kv or bv moving puts the virtual model in gains form
+  probe.values[param_] = moving.default_value;
+  if (std::isnan(probe.values[param_])) probe.values[param_] = 1.0;
+  const bool gains_against_shape = (param_ == "kv" || param_ == "bv") && (base.given.count("wv") || base.given.count("zv"));
+  if (!probe.affectsProblem(param_) || gains_against_shape)
     throw ParameterError("--param", "'" + param_ + "' does not change the poles of this problem (actuator " +
                                         base.actuator + (base.mimo ? ", MIMO matrices" : "") + ")");
   const double from = parseNumber("--from", from_text_), to = parseNumber("--to", to_text_);

@@ -141,18 +141,25 @@ void analyzeSection(Page& page, const fs::path& folder, const json& j) {
   const bool stable = !j["poles"]["cl_actual"].empty() &&
                       std::all_of(j["poles"]["cl_actual"].begin(), j["poles"]["cl_actual"].end(),
                                   [](const json& p) { return p[0].is_number() && p[0].get<double>() < 0.0; });
-  b << "<p class='verdict'>" << (sg.value("pass", false) ? "Stable by the small-gain certificate" : "Not certified by small gain")
+  b << "<p class='verdict'>" << (j.contains("verdict") ? "Verdict: <b>" + escape(j["verdict"].get<std::string>()) + "</b>. " : "")
+    << (sg.value("pass", false) ? "Stable by the small-gain certificate" : "Not certified by small gain (a sufficient test only)")
     << (stable ? " (CL′ stable)" : " (CL′ unstable)") << "; "
     << (pa.value("pass", false) ? "passive: stable against any passive environment" : "not passive: an environment can destabilise it")
     << ".</p>\n";
   b << "<table><tr><th>test</th><th>verdict</th><th>numbers</th></tr>\n";
-  b << "<tr><td>small gain (7.3)</td><td>" << verdict(sg.value("pass", false)) << "</td><td>margin min 1/(σ_max[T] σ_max[E]) = "
+  b << "<tr><td>small gain (7.3)</td><td>" << (sg.value("pass", false) ? verdict(true) : "<span class='fail'>not certified</span>")
+    << "</td><td>margin min 1/(σ_max[T] σ_max[E]) = "
     << num(sg["margin"]) << " at ω = " << num(sg["worst_w"]) << " rad/s</td></tr>\n";
   std::string bands;
   for (const auto& band : pa["fail_bands"])
     bands += (bands.empty() ? "" : ", ") + std::string("[") + num(band[0], 5) + ", " + num(band[1], 5) + "] rad/s";
-  b << "<tr><td>passivity (7.7)</td><td>" << verdict(pa.value("pass", false)) << "</td><td>λ_min of jωCL′ + (jωCL′)ᴴ = "
-    << num(pa["min_eig"]) << " at ω = " << num(pa["min_eig_w"]) << " rad/s"
+  // min_eig where the test fails; where it holds, the smallest value over the bounded range (issue 13)
+  const bool bounded = pa.value("pass", false) && pa.contains("bounded_min_eig");
+  b << "<tr><td>passivity (7.7)</td><td>" << verdict(pa.value("pass", false)) << "</td><td>"
+    << (bounded ? "smallest λ_min of jωCL′ + (jωCL′)ᴴ over " + num(pa["bounded_range"][0]) + " ≤ ω ≤ " + num(pa["bounded_range"][1]) +
+                      " rad/s = " + num(pa["bounded_min_eig"]) + " at ω = " + num(pa["bounded_min_eig_w"]) + " rad/s" +
+                      (pa.value("infimum_at_infinity", false) ? "; its infimum 0 is approached as ω → ∞" : "")
+                : "λ_min of jωCL′ + (jωCL′)ᴴ = " + num(pa["min_eig"]) + " at ω = " + num(pa["min_eig_w"]) + " rad/s")
     << (bands.empty() ? "" : "; not passive for ω in " + bands) << "</td></tr>\n";
   b << "<tr><td>spreads (7.2), ω ≤ " << num(sp["wb"]) << " rad/s</td><td></td><td>δ_VM = " << num(sp["d_vm"]) << " N/m at "
     << num(sp["d_vm_w"]) << " rad/s; δ_CL = " << num(sp["d_cl"]) << " m/N at " << num(sp["d_cl_w"]) << " rad/s</td></tr>\n";

@@ -109,6 +109,20 @@ TEST(Aliases, SigmaAndRlocusAreTheirCommands) {
   EXPECT_EQ(a.out, b.out);
 }
 
+TEST(Aliases, LocusMovesKvAndTheReportCarriesTheVerdict) {
+  const CommandResult r = vmc("rlocus --param kv --from 10 --to 1000 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["param"], "kv");
+  EXPECT_EQ(vmc("locus --param kv --from 10 --to 1000 --wv 3").exit_code, 2);  // wv given: kv cannot move
+  const fs::path html = scratch("verdict.html");
+  ASSERT_EQ(vmc("analyze --wv 80 --zv 3 --report " + html.string()).exit_code, 0);
+  std::ifstream in(html);
+  const std::string page((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(page.find("Verdict: <b>stable but not certified</b>"), std::string::npos);
+  EXPECT_NE(page.find("not certified</span>"), std::string::npos);
+  fs::remove(html);
+}
+
 TEST(SeaEquivalent, PhysicalSeaReportsBandwidthAndNormalizedParameters) {
   // kp, kd given: w_n^2 = ks (1 + kp) / mm, 2 zn wn = ks kd / mm (eq 6.2 from Figure 6-1)
   const nlohmann::json j = analyzeJson("--actuator sea-physical --ks 200 --mm 0.5 --kp 3 --kd 0.05");
