@@ -139,7 +139,8 @@ int AnalyzeCommand::run() {
   std::optional<OutputDirectory> out = openOutput(out_dir_);
   std::optional<OutputDirectory> scratch = openReportScratch(report_, out.has_value(), name());
   const RealisabilityReport report = analyzeRealisability(problem, config["wb"], config["wenv"]);
-  const AnalysisContext context{config.relevantValues(), actuatorLabel(problem), &problem, required};
+  const AnalysisContext context{config.relevantValues(), actuatorLabel(problem), &problem, required,
+                                config.jointActuatorValues(problem.joints())};
   const nlohmann::json json = analysisJson(report, context);
   std::ostringstream text;
   if (mode_ == Mode::bode) text << selectedColumns(analysisFrequencyTable(problem, grid), kBodeColumns);

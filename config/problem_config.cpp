@@ -283,6 +283,23 @@ bool actuatorKeyMatters(const std::string& key, const std::string& type) {
   return true;
 }
 
+std::vector<std::map<std::string, double>> ProblemConfig::jointActuatorValues(int n) const {
+  std::vector<std::map<std::string, double>> out(n);
+  for (int j = 0; j < n; ++j) {
+    const ActuatorSpec spec = joint_actuators.empty() ? ActuatorSpec{}
+                                                      : joint_actuators[joint_actuators.size() == 1 ? 0 : std::min<size_t>(j, joint_actuators.size() - 1)];
+    const std::string type = spec.type.empty() ? actuator : spec.type;
+    if (type == "tf") continue;
+    for (const std::string& key : actuatorParameterKeys()) {
+      if (!actuatorKeyMatters(key, type)) continue;
+      const auto own = spec.values.find(key);
+      const double v = own != spec.values.end() ? own->second : values.at(key);
+      if (!std::isnan(v)) out[j][key] = v;
+    }
+  }
+  return out;
+}
+
 bool ProblemConfig::virtualModelByGains() const { return !std::isnan(values.at("kv")) || !std::isnan(values.at("bv")); }
 
 void ProblemConfig::checkVirtualModelKeys() const {

@@ -67,6 +67,9 @@ struct ProblemConfig {
   void mergeTable(const toml::table& table, const std::string& prefix);
   /// Builds and validates the problem; throws ParameterError.
   LinearVmcProblem build() const;
+  /// Per joint of a problem with n joints, the actuator values that joint uses (its own over the
+  /// top-level ones, only the keys its type reads; empty for tf and ideal), for reports.
+  std::vector<std::map<std::string, double>> jointActuatorValues(int n) const;
   /// True when the virtual model is given by stiffness and damping (kv, bv) rather than wv, zv.
   bool virtualModelByGains() const;
   /// Throws ParameterError naming both keys when kv/bv and wv/zv are both given.

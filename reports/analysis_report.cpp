@@ -47,7 +47,11 @@ json actuatorsJson(const AnalysisContext& c) {
     const ActuatorModel& a = c.problem->actuators[j];
     const SeaEquivalent e = seaEquivalent(a);
     const JointKind kind = j < c.problem->joint_kinds.size() ? c.problem->joint_kinds[j] : JointKind::linear;
+    json own = json::object();
+    if (j < c.joint_parameters.size())
+      for (const auto& [k, v] : c.joint_parameters[j]) own[k] = jsonNumber(v);
     out.push_back({{"joint", j + 1},
+                   {"parameters", own},
                    {"type", a.name},
                    {"joint_kind", jointKindName(kind)},
                    {"force_bandwidth_rad_s", jsonNumber(e.force_bandwidth_rad_s)},
@@ -155,7 +159,7 @@ void printActuators(std::ostream& out, const AnalysisContext& c) {
         << jointKindName(kind) << "): force bandwidth (-3 dB of G) " << e.force_bandwidth_rad_s << " rad/s ("
         << e.force_bandwidth_hz << " Hz)";
     if (e.second_order) out << "; equivalent wn = " << e.wn_rad_s << " rad/s, zn = " << e.zn;
-    if (e.ks_n_per_m != 0.0) out << ", ks = " << e.ks_n_per_m << " " << jointUnits(kind).stiffness;
+    if (std::isfinite(e.ks_n_per_m) && e.ks_n_per_m != 0.0) out << ", ks = " << e.ks_n_per_m << " " << jointUnits(kind).stiffness;
     out << "\n";
   }
 }

@@ -20,6 +20,7 @@ struct AnalysisContext {
   std::string actuator;
   const LinearVmcProblem* problem = nullptr;
   std::vector<std::string> required;
+  std::vector<std::map<std::string, double>> joint_parameters;  ///< per joint: the actuator values it uses
 };
 
 nlohmann::json analysisJson(const RealisabilityReport& r, const AnalysisContext& context);

@@ -3,6 +3,8 @@
 // bandwidth and the equivalent k_s, w_n, zeta_n, so that a physical SEA (Figure 6-1) or a user's
 // transfer function can be compared with the thesis's parameters.
 
+#include <cmath>
+
 #include "models/actuators/actuator.hpp"
 
 namespace vmc {
@@ -18,8 +20,9 @@ struct SeaEquivalent {
   bool second_order = false;           ///< the shared denominator is of degree 2: w_n, zeta_n below apply
   double wn_rad_s = 0.0;               ///< sqrt(d0 / d2) of den = d2 s^2 + d1 s + d0 (eq 6.2's w_n)
   double zn = 0.0;                     ///< d1 / (2 w_n d2) (eq 6.2's zeta_n)
-  double ks_n_per_m = 0.0;             ///< -lim_{s->inf} Z(s): the spring the load sees at high frequency
-                                       ///< (N/m or N m/rad); 0 when Z is not proper of relative degree 0
+  double ks_n_per_m = NAN;             ///< -lim_{s->inf} Z(s): the spring the load sees at high frequency
+                                       ///< (N/m or N m/rad); NaN when Z is not of relative degree 0 (a
+                                       ///< damper to ground, B_s > 0; or Z = 0)
 };
 
 /// The quantities above for any actuator (G, Z); with B_s = 0 the physical SEA's w_n and zeta_n are

@@ -146,6 +146,8 @@ TEST(PerJoint, ActuatorsAndKindsReachTheReportAndCsv) {
   EXPECT_NEAR(j["actuators"][0]["equivalent_ks"].get<double>(), 300.0, 1e-9);
   EXPECT_EQ(j["actuators"][0]["ks_unit"], "N m/rad");
   EXPECT_EQ(j["actuators"][1]["ks_unit"], "N/m");
+  EXPECT_EQ(j["actuators"][1]["parameters"]["ks"], 50.0);
+  EXPECT_FALSE(j["actuators"][1]["parameters"].contains("mm"));  // sea reads ks, wn, zn only
   const fs::path out = scratch("perjoint_out");
   ASSERT_EQ(vmc("analyze --config " + cfg.string() + " --points 20 --out " + out.string()).exit_code, 0);
   std::ifstream impulse(out / "impulse.csv");
