@@ -208,16 +208,20 @@ AnalysisFigures analysisFigures(const LinearVmcProblem& p, const RealisabilityRe
   const bool siso = p.joints() == 1;
   const std::string f = "frequency.csv", w = "ω (rad/s)";
   const std::string mag = siso ? "magnitude (dB)" : "singular values (dB)";
+  // dB relative to one unit of the joints' kind: VM is a stiffness, CL a compliance (joint_units.hpp)
+  const JointUnits units = jointUnits(p.joint_kinds);
+  const std::string vm_axis = (siso ? "magnitude (dB re 1 " : "singular values (dB re 1 ") + units.stiffness + ")";
+  const std::string cl_axis = (siso ? "magnitude (dB re 1 " : "singular values (dB re 1 ") + units.compliance + ")";
   AnalysisFigures a;
   a.actuator = {"actuator_bode",
                 {{"Actuator G(s) (desired to actual torque) and Z(s) (output impedance), eqs 6.2–6.3", w, "magnitude (dB)",
                   true, false, {line(f, 1, 2, "|G|", "lines lw 2 " + kDesired), line(f, 1, 4, "|Z| (dB re 1 " + firstJointUnits(p).stiffness + ")", "lines lw 2 " + kActual)}, ""},
                  {"", w, "phase (°)", true, false,
                   {line(f, 1, 3, "phase G", "lines lw 2 " + kDesired), line(f, 1, 5, "phase Z", "lines lw 2 " + kActual)}, "set ytics 45"}}};
-  Panel vm_mag{"Virtual model VM against realised VM′ = G VM − Z (7.4)", w, mag, true, false,
+  Panel vm_mag{"Virtual model VM against realised VM′ = G VM − Z (7.4)", w, vm_axis, true, false,
                {line(f, 1, 6, siso ? "|VM|" : "σ_max VM", "lines lw 2 " + kDesired),
                 line(f, 1, 9, siso ? "|VM′|" : "σ_max VM′", "lines lw 2 dt 2 " + kActual)}, ""};
-  Panel cl_mag{"Closed loop CL (7.5) against CL′ (7.6)", w, mag, true, false,
+  Panel cl_mag{"Closed loop CL (7.5) against CL′ (7.6)", w, cl_axis, true, false,
                {line(f, 1, 12, siso ? "|CL|" : "σ_max CL", "lines lw 2 " + kDesired),
                 line(f, 1, 15, siso ? "|CL′|" : "σ_max CL′", "lines lw 2 dt 2 " + kActual)}, ""};
   if (!siso) {

@@ -110,6 +110,8 @@ json analysisJson(const RealisabilityReport& r, const AnalysisContext& c) {
       {"poles", {{"cl", jsonComplexList(r.cl_poles)}, {"cl_actual", jsonComplexList(r.cl_actual_poles)}}},
       {"zeros", {{"cl", jsonComplexList(r.cl_zeros)}, {"cl_actual", jsonComplexList(r.cl_actual_zeros)}}},
       {"units", "frequencies in rad/s; d_vm in " + u.stiffness + " (VM units), d_cl in " + u.compliance + " (CL units)"},
+      {"joint_units", {{"stiffness", u.stiffness}, {"compliance", u.compliance}, {"position", u.position}, {"effort", u.effort},
+                       {"inertia", u.inertia}}},
   };
 }
 

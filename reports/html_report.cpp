@@ -161,8 +161,12 @@ void analyzeSection(Page& page, const fs::path& folder, const json& j) {
                       (pa.value("infimum_at_infinity", false) ? "; its infimum 0 is approached as ω → ∞" : "")
                 : "λ_min of jωCL′ + (jωCL′)ᴴ = " + num(pa["min_eig"]) + " at ω = " + num(pa["min_eig_w"]) + " rad/s")
     << (bands.empty() ? "" : "; not passive for ω in " + bands) << "</td></tr>\n";
-  b << "<tr><td>spreads (7.2), ω ≤ " << num(sp["wb"]) << " rad/s</td><td></td><td>δ_VM = " << num(sp["d_vm"]) << " N/m at "
-    << num(sp["d_vm_w"]) << " rad/s; δ_CL = " << num(sp["d_cl"]) << " m/N at " << num(sp["d_cl_w"]) << " rad/s</td></tr>\n";
+  // rotary joints report N m/rad and rad/(N m) (joint_kind); folders written before it have N/m, m/N
+  const std::string stiffness = j.contains("joint_units") ? j["joint_units"].value("stiffness", "N/m") : "N/m";
+  const std::string compliance = j.contains("joint_units") ? j["joint_units"].value("compliance", "m/N") : "m/N";
+  b << "<tr><td>spreads (7.2), ω ≤ " << num(sp["wb"]) << " rad/s</td><td></td><td>δ_VM = " << num(sp["d_vm"]) << " "
+    << escape(stiffness) << " at " << num(sp["d_vm_w"]) << " rad/s; δ_CL = " << num(sp["d_cl"]) << " " << escape(compliance)
+    << " at " << num(sp["d_cl_w"]) << " rad/s</td></tr>\n";
   b << "<tr><td>poles of CL</td><td></td><td>" << escape(complexList(j["poles"]["cl"])) << " rad/s</td></tr>\n";
   b << "<tr><td>poles of CL′</td><td></td><td>" << escape(complexList(j["poles"]["cl_actual"])) << " rad/s</td></tr>\n";
   b << "<tr><td>zeros of CL′</td><td></td><td>" << escape(complexList(j["zeros"]["cl_actual"])) << " rad/s</td></tr>\n";

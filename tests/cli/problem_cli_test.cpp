@@ -157,6 +157,10 @@ TEST(PerJoint, ActuatorsAndKindsReachTheReportAndCsv) {
   std::ifstream gp(out / "impulse.gp");
   std::string script((std::istreambuf_iterator<char>(gp)), std::istreambuf_iterator<char>());
   EXPECT_NE(script.find("rad/(N m s)"), std::string::npos);
+  std::ifstream vm_gp(out / "virtual_model_bode.gp");
+  const std::string vm_script((std::istreambuf_iterator<char>(vm_gp)), std::istreambuf_iterator<char>());
+  EXPECT_NE(vm_script.find("dB re 1 N/m | N m/rad"), std::string::npos);  // mixed kinds say both
+  EXPECT_EQ(j["joint_units"]["stiffness"], "N/m | N m/rad");
   fs::remove_all(out);
   fs::remove(cfg);
 }
