@@ -165,6 +165,23 @@ TEST(PerJoint, ActuatorsAndKindsReachTheReportAndCsv) {
   fs::remove(cfg);
 }
 
+TEST(PerJoint, AFlagSetsEveryJoint) {
+  const fs::path cfg = writeConfig("perjoint_flag.toml", "ks = [300.0, 50.0]\n" + kTwoJoints);
+  const nlohmann::json j = analyzeJson("--config " + cfg.string() + " --ks 7");
+  for (const auto& a : j["actuators"]) EXPECT_NEAR(a["equivalent_ks"].get<double>(), 7.0, 1e-12);
+  const nlohmann::json k = analyzeJson("--config " + cfg.string() + " --actuator ideal");
+  for (const auto& a : k["actuators"]) EXPECT_EQ(a["type"], "ideal");
+  fs::remove(cfg);
+}
+
+TEST(Aliases, SigmaOutWritesTheAnalyzeFolder) {
+  const fs::path out = scratch("sigma_out");
+  ASSERT_EQ(vmc("sigma --points 10 --out " + out.string()).exit_code, 0);
+  for (const char* name : {"analysis.json", "frequency.csv", "impulse.csv", "virtual_model_bode.png", "composite.svg"})
+    EXPECT_TRUE(fs::exists(out / name)) << name;
+  fs::remove_all(out);
+}
+
 struct BadCase {
   std::string args, config, field;
 };
