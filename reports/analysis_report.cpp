@@ -131,7 +131,7 @@ std::string verdictReason(const RealisabilityReport& r) {
 void printPassivity(std::ostream& out, const RealisabilityReport& r) {
   const PassivityResult& p = r.passivity;
   out << "  passivity (7.7)    " << passFail(p.pass);
-  if (!p.pass && !p.fail_bands.empty()) {
+  if (!p.pass) {
     out << "  min eig of jwCL' + (jwCL')^H = " << p.min_eig << " at w = " << p.min_eig_w_rad_s << " rad/s";
   } else {
     out << "  smallest eig of jwCL' + (jwCL')^H over " << p.bounded_lo_rad_s << " <= w <= " << p.bounded_hi_rad_s
@@ -185,7 +185,7 @@ void printAnalysisTable(std::ostream& out, const RealisabilityReport& r, const A
   out << "  small-gain (7.3)   " << (r.small_gain.pass ? "PASS" : "not certified") << "  margin min 1/(smax[T] smax[E]) = "
       << r.small_gain.margin << " at w = " << r.small_gain.worst_w_rad_s << " rad/s"
       << (r.small_gain.t_stable ? "" : "  (T not stable: the certificate does not apply)")
-      << (r.small_gain.pass ? "" : "  (sufficient only: this alone does not mean unstable)") << "\n";
+      << (r.small_gain.pass || !r.small_gain.t_stable ? "" : "  (sufficient only: this alone does not mean unstable)") << "\n";
   printPassivity(out, r);
   out << "  spreads (7.2)      w <= wb = " << r.spreads.wb_rad_s << " rad/s:  d_vm = " << r.spreads.d_vm << " " << u.stiffness
       << " (at " << r.spreads.d_vm_w_rad_s << " rad/s),  d_cl = " << r.spreads.d_cl << " " << u.compliance << " (at "

@@ -154,7 +154,7 @@ void analyzeSection(Page& page, const fs::path& folder, const json& j) {
   for (const auto& band : pa["fail_bands"])
     bands += (bands.empty() ? "" : ", ") + std::string("[") + num(band[0], 5) + ", " + num(band[1], 5) + "] rad/s";
   // min_eig where the test fails; where it holds, the smallest value over the bounded range (issue 13)
-  const bool bounded = pa.value("pass", false) && pa.contains("bounded_min_eig");
+  const bool bounded = pa.value("pass", false) && pa.contains("bounded_min_eig");  // else min_eig, as the text
   b << "<tr><td>passivity (7.7)</td><td>" << verdict(pa.value("pass", false)) << "</td><td>"
     << (bounded ? "smallest λ_min of jωCL′ + (jωCL′)ᴴ over " + num(pa["bounded_range"][0]) + " ≤ ω ≤ " + num(pa["bounded_range"][1]) +
                       " rad/s = " + num(pa["bounded_min_eig"]) + " at ω = " + num(pa["bounded_min_eig_w"]) + " rad/s" +
