@@ -1,5 +1,6 @@
 #include "cli/locus_command.hpp"
 
+#include <cmath>
 #include <iostream>
 #include <sstream>
 
@@ -14,12 +15,15 @@
 
 namespace vmc::cli {
 
-LocusCommand::LocusCommand(CLI::App& parent) {
+LocusCommand::LocusCommand(CLI::App& parent, const std::string& name) : name_(name) {
   app_ = parent.add_subcommand(
-      "locus",
-      "Locus of all closed-loop poles of CL' while one parameter moves, with adaptive steps, break points "
-      "and the parameter values where a pole crosses into the right half plane. Default: w_v from 1 to 60 "
-      "rad/s on the thesis chapter 8 example (Figure 8-4).");
+      name,
+      std::string(name == "rlocus" ? "The same as vmc locus (MATLAB and python-control: rlocus, but over any parameter, not "
+                                     "only a loop gain). "
+                                   : "") +
+          "Locus of all closed-loop poles of CL' while one parameter moves, with adaptive steps, break points "
+          "and the parameter values where a pole crosses into the right half plane. Default: w_v from 1 to 60 "
+          "rad/s on the thesis chapter 8 example (Figure 8-4).");
   flags_ = std::make_unique<ProblemFlags>(*app_);
   app_->add_option("--param", param_, "the parameter that moves: any of the scalar flags, e.g. wv, ks, wn, zn, mr")
       ->capture_default_str();
@@ -37,7 +41,11 @@ int LocusCommand::run() {
   if (app_->count("--report")) checkReportTarget("--report", report_);
   const ProblemConfig base = flags_->resolve();
   const ScalarParameter& moving = scalarParameter(param_, "--param");
-  if (!base.affectsProblem(param_))
+  ProblemConfig probe = base;  // kv or bv moving puts the virtual model in gains form
+  probe.values[param_] = moving.default_value;
+  if (std::isnan(probe.values[param_])) probe.values[param_] = 1.0;
+  const bool gains_against_shape = (param_ == "kv" || param_ == "bv") && (base.given.count("wv") || base.given.count("zv"));
+  if (!probe.affectsProblem(param_) || gains_against_shape)
     throw ParameterError("--param", "'" + param_ + "' does not change the poles of this problem (actuator " +
                                         base.actuator + (base.mimo ? ", MIMO matrices" : "") + ")");
   const double from = parseNumber("--from", from_text_), to = parseNumber("--to", to_text_);
@@ -53,7 +61,7 @@ int LocusCommand::run() {
   poles_at(from);  // both ends must be valid parameter values: fail before any work
   poles_at(to);
   std::optional<OutputDirectory> out = openOutput(out_dir_);
-  std::optional<OutputDirectory> scratch = openReportScratch(report_, out.has_value(), "locus");
+  std::optional<OutputDirectory> scratch = openReportScratch(report_, out.has_value(), name_);
   LocusOptions options;
   options.from = from;
   options.to = to;
@@ -75,8 +83,8 @@ int LocusCommand::run() {
     folder->writeFile("locus.json", recorded.dump() + "\n");
     writeLocusPlots(*folder, locus, param_);
     folder->commit();
-    if (out) std::cerr << "vmc locus: wrote results and plots to " << out->target().string() << "\n";
-    if (!report_.empty()) finishReport("locus", *folder, report_, scratch.has_value());
+    if (out) std::cerr << "vmc " << name_ << ": wrote results and plots to " << out->target().string() << "\n";
+    if (!report_.empty()) finishReport(name_, *folder, report_, scratch.has_value());
   }
   return 0;
 }
