@@ -403,6 +403,7 @@ SimulationResult simulateMujoco(const RobotSetup& setup_in, Controller& controll
   NativePlant plant(setup, qpos0, qvel0);
   TraceRecorder recorder(setup, controller, o.trace_points, o.extra_columns);
   SimulationResult result;
+  result.t_end_s = o.t_end_s;
   const long ticks = std::lround(o.t_end_s / period);
   const long trace_every = std::max(1L, std::lround(o.trace_period_s / period));
   const long progress_every = std::max(1L, ticks / 100);

@@ -77,6 +77,7 @@ SimulationResult simulate(RobotSystem& sys, const Eigen::VectorXd& qpos0, const 
   validate(o);
   const auto wall_start = std::chrono::steady_clock::now();
   SimulationResult result;
+  result.t_end_s = o.t_end_s;
   TraceRecorder recorder(sys.setup(), sys.controller(), o.trace_points, o.extra_columns);
   const bool sampled = o.control == ControlMode::kSampled;
   Command held;

@@ -70,6 +70,7 @@ struct SimulationResult {
   bool complete = false;       ///< reached t_end (or a stop condition) without integrator failure
   std::string failure;         ///< why it ended early: time and cause
   std::string stop_reason;     ///< set when the stop condition ended the run
+  double t_end_s = 0.0;        ///< the end time asked for (SimulationOptions::t_end_s), s
   double t_reached_s = 0.0;
   double wall_s = 0.0;
   std::string integrator;      ///< the method that ran (integratorNames(), or "mujoco-euler")

@@ -2,6 +2,7 @@
 // extension with speed control (the future work of section 9.4).
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "models/parameter_error.hpp"
 #include "simulation/controllers/spring_turkey_controllers.hpp"
@@ -321,6 +322,16 @@ WalkStats walkStats(const TraceTable& t, double nominal_height, int steady_after
   return w;
 }
 
+/// The step criterion at the rate the default run asks for: `target` steps in `reference_s` of
+/// simulated time (the scenario's default duration), scaled to the run's own end time t_end
+/// (--t-end or the duration parameter), so a shorter run is judged at the same steps per second.
+Criterion stepCriterion(int steps, double target, double reference_s, double t_end_s) {
+  const double required = std::ceil(target * t_end_s / reference_s - 1e-9);
+  std::ostringstream name;
+  name << "steps (support transitions; " << target << " per " << reference_s << " s)";
+  return atLeast(name.str(), steps, std::max(1.0, required));
+}
+
 /// Table 9.1's states by name, for the state-machine panel's axis.
 std::vector<std::pair<int, std::string>> walkStateNames() {
   return {{static_cast<int>(WalkState::kDoubleSupport), "double support"},
@@ -372,6 +383,9 @@ ScenarioSetup walkingSetup(const ScenarioParameters& p, WalkingController::Param
   return s;
 }
 
+/// Default simulated times, which the step targets are stated for.
+constexpr double kStupidWalkingDuration_s = 8.0, kWalkingDuration_s = 70.0;
+
 class StupidWalking : public Scenario {
  public:
   std::string name() const override { return "stupid-walking"; }
@@ -380,18 +394,19 @@ class StupidWalking : public Scenario {
   }
   ScenarioParameters parameters() const override {
     ScenarioParameters p = stupidWalkingParameters();
-    p.insert({"duration", {8.0, "s", "simulated time"}});
+    p.insert({{"duration", {kStupidWalkingDuration_s, "s", "simulated time"}},
+              {"target_steps", {8.0, "-", "steps to walk in 8 s (the thesis's 8); another run length scales it", 0.0, 1e6}}});
     return p;
   }
   ScenarioSetup build(const ScenarioParameters& p) const override {
     ScenarioSetup s = walkingSetup(p, stupidWalkingController(p));
     s.options.t_end_s = p.at("duration").value;
-    const double height = p.at("height").value;
-    s.evaluate = [height](const SimulationResult& r) {
+    const double height = p.at("height").value, target = p.at("target_steps").value;
+    s.evaluate = [height, target](const SimulationResult& r) {
       const WalkStats w = walkStats(r.trace, height, 1);
       const TraceStats st = traceStats(r.trace);
       ScenarioEvaluation e;
-      e.criteria = {atLeast("steps (support transitions)", w.steps, 8),
+      e.criteria = {stepCriterion(w.steps, target, kStupidWalkingDuration_s, r.t_end_s),
                     within("average speed", w.mean_speed, 0.5, 0.7, "m/s"),
                     atMost("height deviation from 52 cm", w.height_dev, 0.04, "m"),
                     atMost("pitch magnitude", w.pitch_max, 0.15, "rad"),
@@ -430,8 +445,8 @@ class Walking : public Scenario {
               {"touchdown_timeout", {0.2, "s", "with the switch: double support anyway after this"}},
               {"swing_set_point_rate", {1.0, "-", "1: swing dampers relative to the set point's rate"}},
               {"swing_press", {0.01, "m", "swing path ends this far below the ground"}},
-              {"target_steps", {100.0, "-", "steps to walk"}},
-              {"duration", {70.0, "s", "simulated time (about 130 steps)"}}});
+              {"target_steps", {100.0, "-", "steps to walk in 70 s; another run length scales it", 0.0, 1e6}},
+              {"duration", {kWalkingDuration_s, "s", "simulated time (about 130 steps)"}}});
     return p;
   }
   ScenarioSetup build(const ScenarioParameters& p) const override {
@@ -445,7 +460,8 @@ class Walking : public Scenario {
       const WalkStats w = walkStats(r.trace, height, 10);
       const TraceStats st = traceStats(r.trace);
       ScenarioEvaluation e;
-      e.criteria = {atLeast("steps (support transitions)", w.steps, target),
+      e.criteria = {stepCriterion(w.steps, target, kWalkingDuration_s, r.t_end_s),
+                    atMost("mean speed error |mean v - v_cmd|", std::abs(w.mean_speed - command), 0.05, "m/s"),
                     atMost("speed error after 10 steps |v - v_cmd|", std::abs(w.steady_speed - command), 0.05, "m/s"),
                     atMost("height deviation from nominal", w.height_dev, 0.05, "m"),
                     atMost("fell", r.stop_reason.empty() ? 0.0 : 1.0, 0.0)};

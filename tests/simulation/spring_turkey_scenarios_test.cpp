@@ -106,6 +106,33 @@ TEST(SpringTurkeyScenarios, WalkingKeepsItsSpeedOnSeriesElasticActuators) {
   EXPECT_LT(std::abs(metric(run, "speed_error")), 0.01);
 }
 
+/// The step criterion of a run, by its name's start.
+const Criterion& stepCriterionOf(const ScenarioRun& run) {
+  for (const Criterion& c : run.evaluation.criteria)
+    if (c.name.rfind("steps", 0) == 0) return c;
+  throw std::out_of_range("no step criterion");
+}
+
+TEST(SpringTurkeyScenarios, StepCriteriaScaleWithTheSimulatedTime) {
+  // Issue 12: walking's 100 steps are asked of a 70 s run; a 20 s run is judged at the same rate
+  // (ceil(100 * 20 / 70) = 29 steps), not failed for lacking 100.
+  ScenarioRunOptions o;
+  o.actuator = "sea";
+  o.control = ControlMode::kContinuous;
+  o.t_end_s = 20.0;
+  const ScenarioRun walk = runScenario(findScenario("walking"), o);
+  EXPECT_EQ(stepCriterionOf(walk).limit, ">= 29");
+  EXPECT_GE(metric(walk, "steps"), 29);
+  EXPECT_TRUE(walk.pass) << describe(walk);
+  // The duration parameter scales it the same way, and so does a stupid-walking run of 3 s (8 per 8 s).
+  o.t_end_s = 0.0;
+  o.overrides = {{"duration", 3.0}};
+  o.actuator = "";
+  EXPECT_EQ(stepCriterionOf(runScenario(findScenario("stupid-walking"), o)).limit, ">= 3");
+  o.t_end_s = 0.5;
+  EXPECT_EQ(stepCriterionOf(runScenario(findScenario("stupid-walking"), o)).limit, ">= 1");
+}
+
 TEST(SpringTurkeyScenarios, WalkingRejectsAPendulumThatCannotPassTheFoot) {
   try {
     findScenario("walking").build(withOverrides(findScenario("walking").parameters(), {{"entry_ratio", 1.2}}));
