@@ -1,6 +1,7 @@
 // The simulation engine against closed forms: energy conservation, the chapter-5 energy audit,
 // contact event timing, drift-free orientation, and the SEA states against the analysis's G and Z.
 #include <cmath>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -232,6 +233,28 @@ TEST(Engine, SeaStatesRealiseTheAnalysedGAndZ) {
                      [&](double t) { return amp * w * std::cos(w * t); }, &peak);
     EXPECT_NEAR(peak, amp * std::abs(lin.Z(std::complex<double>(0.0, w))), 2e-3 * amp * sea.sea_spring_n_m_per_rad) << "w = " << w;
   }
+}
+
+TEST(Engine, SeaSaturatesWhereTheAnalysisDoes) {
+  // Issue 12: the static limit of section 6.1 (|tau| <= tau_max, the analysis's saturation) is
+  // the sim's too: a command beyond the limit is clipped before the SEA, which then settles on
+  // the limit. Its transient overshoots the limit (G's zero and zeta = 0.7): the applied torque
+  // exceeds tau_max for a few milliseconds, which the static analysis does not see.
+  JointActuatorSpec sea;
+  sea.kind = ActuatorKind::kSea;
+  sea.torque_limit_n_m = 12.0;
+  bool saturated = false;
+  const double clipped = limitedCommand(sea, 30.0, 0.0, &saturated);
+  EXPECT_TRUE(saturated);
+  EXPECT_EQ(clipped, 12.0);
+  const auto held = [](double) { return 0.0; };
+  double peak = 0.0;
+  EXPECT_NEAR(actuatorOutputAt(sea, 1.0, [&](double) { return clipped; }, held, held, &peak), 12.0, 1e-6);
+  EXPECT_LT(peak, 12.0 + 1e-3);  // settled within the last half second
+  double overshoot = 0.0;  // the peak over 25-50 ms, where the 20 Hz loop's first peak is
+  actuatorOutputAt(sea, 0.05, [&](double) { return clipped; }, held, held, &overshoot);
+  EXPECT_GT(overshoot, 12.0 * 1.01);
+  EXPECT_LT(overshoot, 12.0 * 1.3);
 }
 
 TEST(Engine, RejectsBadContactParametersByName) {
