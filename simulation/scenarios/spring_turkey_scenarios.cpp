@@ -241,14 +241,24 @@ WalkingController::Parameters walkingController(const ScenarioParameters& p) {
 }
 
 /// Stupid walking's own walking parameters (section 9.3: "nominal stride length and percent of
-/// stride length spent in single support", found by trial and error as on the robot).
+/// stride length spent in single support", found by trial and error as on the robot). The
+/// defaults walk on the thesis's 20 Hz SEAs with its 12 / 18 N m limits: found by a machine search
+/// (Latin hypercube, then each candidate judged by its worst case over initial push 0.32-0.48 m/s
+/// and friction 0.6-1.0; README "Stupid Walking on the 20 Hz SEAs"): a long limp delay (110 ms:
+/// the 20 Hz swing leg needs it to land before double support loads it), a short stride with
+/// two thirds of it in single support, stiffer swing springs than the ideal-actuator walk, and
+/// the swing path pressing 2 cm into the ground so the lagging foot lands instead of hovering.
 ScenarioParameters stupidWalkingParameters() {
   ScenarioParameters p = walkingParameters();
-  const WalkingController::Parameters d;
-  p.insert({{"stride", {d.stride_m, "m", "nominal stride length"}},
-            {"single_support_fraction", {d.single_support_fraction, "-", "fraction of the stride travelled in single support"}},
-            {"over_foot", {0.12, "m", "single support starts when the body is this close behind the front foot"}},
-            {"limp_delay", {d.limp_delay_s, "s", "SUPPORT2 delay with the swing leg limp"}}});
+  p["push"].value = 6.5;
+  p["swing_kp"].value = 48.0;
+  p["swing_kd"].value = 1.45;
+  p.insert({{"stride", {0.315, "m", "nominal stride length"}},
+            {"single_support_fraction", {0.67, "-", "fraction of the stride travelled in single support"}},
+            {"over_foot", {0.14, "m", "single support starts when the body is this close behind the front foot"}},
+            {"limp_delay", {0.11, "s", "SUPPORT2 delay with the swing leg limp"}},
+            {"swing_set_point_rate", {0.0, "-", "1: swing dampers relative to the set point's rate (else to rest)"}},
+            {"swing_press", {0.02, "m", "swing path ends this far below the ground"}}});
   return p;
 }
 
@@ -258,6 +268,8 @@ WalkingController::Parameters stupidWalkingController(const ScenarioParameters& 
   c.single_support_fraction = p.at("single_support_fraction").value;
   c.over_foot_m = p.at("over_foot").value;
   c.limp_delay_s = p.at("limp_delay").value;
+  c.swing_set_point_rate = p.at("swing_set_point_rate").value != 0.0;
+  c.swing_press_m = p.at("swing_press").value;
   requirePositive("stride", c.stride_m, "m");
   requireNonNegative("limp_delay", c.limp_delay_s, "s");
   if (!(c.single_support_fraction > 0.0 && c.single_support_fraction < 1.0))
@@ -400,6 +412,7 @@ class StupidWalking : public Scenario {
   }
   ScenarioSetup build(const ScenarioParameters& p) const override {
     ScenarioSetup s = walkingSetup(p, stupidWalkingController(p));
+    s.default_actuator = "sea";  // the thesis robot's 20 Hz SEAs (section 9.1)
     s.options.t_end_s = p.at("duration").value;
     const double height = p.at("height").value, target = p.at("target_steps").value;
     s.evaluate = [height, target](const SimulationResult& r) {
@@ -453,6 +466,7 @@ class Walking : public Scenario {
     const WalkingController::Parameters c = speedControlledController(p);
     const SpeedControl& v = c.speed;
     ScenarioSetup s = walkingSetup(p, c);
+    s.default_actuator = "sea";  // the thesis robot's 20 Hz SEAs (section 9.1)
     s.options.t_end_s = p.at("duration").value;
     s.options.trace_period_s = 0.01;
     const double height = c.height_m, command = v.command_m_s, target = p.at("target_steps").value;
