@@ -56,11 +56,16 @@ TEST(SimCommand, BothEnginesWriteBothTracesAndAnOverlay) {
 }
 
 TEST(SimCommand, MujocoEngineGivesASecondOpinionOnTheSameController) {
+  // On the default 20 Hz SEAs MuJoCo's own stepping (semi-implicit Euler, the SEA by RK4 inside
+  // each step) walks the same steps without falling, a little slower (0.46 against 0.57 m/s): below
+  // the criterion's 0.5 m/s, so it exits 1 (FAIL), which is the honest second opinion.
   const CommandResult r = vmc("sim stupid-walking --engine mujoco --json");
-  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.err << r.out;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["engine"], "mujoco");
   EXPECT_GE(j["metrics"]["steps"].get<int>(), 8);
+  EXPECT_EQ(j["stop_reason"], "") << "fell";
+  EXPECT_NEAR(j["metrics"]["mean_speed"].get<double>(), 0.5, 0.1);
 }
 
 TEST(SimCommand, OutFolderHoldsTraceFiguresAndSummary) {
@@ -248,7 +253,8 @@ TEST(SimSweep, MapsWhereStupidWalkingWalks) {
   for (size_t i = 1; i < rows.size(); ++i) {
     EXPECT_TRUE(rows[i][col("error")].empty()) << rows[i][col("error")];
     passes += rows[i][col("pass")] == "1";
-    if (std::stod(rows[i][col("stride")]) == 0.36 && std::abs(std::stod(rows[i][col("single_support_fraction")]) - 0.5) < 1e-9)
+    if (std::abs(std::stod(rows[i][col("stride")]) - 0.315) < 1e-9 &&
+        std::abs(std::stod(rows[i][col("single_support_fraction")]) - 0.67) < 1e-9)
       EXPECT_EQ(rows[i][col("pass")], "1") << "the scenario's own defaults walk";
   }
   EXPECT_GE(passes, 1);

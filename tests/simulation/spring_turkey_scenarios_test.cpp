@@ -1,5 +1,5 @@
-// Spring Turkey (thesis chapter 9) end to end through runScenario: knee bends on series elastic
-// actuators (section 9.2), Stupid Walking as the thesis ran it (section 9.3: no speed control),
+// Spring Turkey (thesis chapter 9) end to end through runScenario, all on the robot's 20 Hz series
+// elastic actuators by default: knee bends (section 9.2), Stupid Walking as the thesis ran it (section 9.3: no speed control),
 // and the walking extension with speed control (section 9.4's future work) at two commanded
 // speeds; plus the mass-centre estimate the speed control's inverted pendulum is measured with.
 //
@@ -65,17 +65,34 @@ TEST(SpringTurkeyScenarios, KneeBendsFollowTheSetPointOnSeriesElasticActuators) 
   EXPECT_LT(metric(run, "foot_slip_max"), 0.005);
 }
 
-TEST(SpringTurkeyScenarios, StupidWalkingWalksTheThesisStepsWithAConstantPush) {
-  const ScenarioRun run = runScenario(findScenario("stupid-walking"), {});  // ideal, sampled, 8 s
+TEST(SpringTurkeyScenarios, StupidWalkingWalksTheThesisStepsOnItsSeriesElasticActuators) {
+  // Section 9.3 on the robot's own actuators: 20 Hz SEAs, 12 N m hips, 18 N m knees, sampled at 1 kHz.
+  const ScenarioRun run = runScenario(findScenario("stupid-walking"), {});
+  EXPECT_EQ(run.actuator, "sea");
   ASSERT_TRUE(run.pass) << describe(run);
   EXPECT_GE(metric(run, "steps"), 10);  // the thesis: 8 steps in 5 s
-  EXPECT_NEAR(metric(run, "mean_speed"), 0.63, 0.03);
-  EXPECT_LT(metric(run, "height_dev_max"), 0.035);
-  // No speed control: the double-support force is the constant 5 N push (zero in single support).
+  EXPECT_NEAR(metric(run, "mean_speed"), 0.6, 0.05);
+  EXPECT_LT(metric(run, "height_dev_max"), 0.03);
+  EXPECT_LT(metric(run, "pitch_max"), 0.05);
+  EXPECT_GT(metric(run, "knee_saturated_fraction"), 0.0);  // "the knee actuators occasionally became saturated"
+  EXPECT_LT(metric(run, "knee_saturated_fraction"), 0.1);
+  // No speed control: the double-support force is the constant 6.5 N push (zero in single support).
   std::set<double> pushes;
   const TraceTable& t = run.sim.trace;
   for (const auto& row : t.rows) pushes.insert(row[t.column("push_n")]);
-  EXPECT_EQ(pushes, (std::set<double>{0.0, 5.0}));
+  EXPECT_EQ(pushes, (std::set<double>{0.0, 6.5}));
+}
+
+TEST(SpringTurkeyScenarios, StupidWalkingOnSeasSurvivesTheStartAndTheGround) {
+  // The defaults were chosen by their worst case over these perturbations (README): each walks.
+  for (const auto& [name, value] : std::vector<std::pair<std::string, double>>{
+           {"initial_speed", 0.32}, {"initial_speed", 0.48}, {"friction", 0.6}, {"friction", 1.0}}) {
+    ScenarioRunOptions o;
+    o.control = ControlMode::kContinuous;  // 0.4 s wall each
+    o.overrides = {{name, value}};
+    const ScenarioRun run = runScenario(findScenario("stupid-walking"), o);
+    EXPECT_TRUE(run.pass) << name << " = " << value << describe(run);
+  }
 }
 
 class WalkingAtCommandedSpeed : public ::testing::TestWithParam<double> {};
@@ -95,10 +112,10 @@ TEST_P(WalkingAtCommandedSpeed, WalksAHundredStepsAtTheCommand) {
 
 INSTANTIATE_TEST_SUITE_P(SpringTurkeyScenarios, WalkingAtCommandedSpeed, ::testing::Values(0.5, 0.7));
 
-TEST(SpringTurkeyScenarios, WalkingKeepsItsSpeedOnSeriesElasticActuators) {
-  // The virtual components of the walking controller are slow enough for 20 Hz SEAs (chapters 6-8).
+TEST(SpringTurkeyScenarios, WalkingKeepsItsSpeedOnIdealActuatorsToo) {
+  // The default is the 20 Hz SEAs (the cases above); the same gains walk on ideal torque sources.
   ScenarioRunOptions o;
-  o.actuator = "sea";
+  o.actuator = "ideal";
   o.control = ControlMode::kContinuous;
   o.t_end_s = 60.0;
   const ScenarioRun run = runScenario(findScenario("walking"), o);
