@@ -29,7 +29,8 @@ RobotSetup springTurkeyRobot(const ScenarioParameters& p) {
     JointActuatorSpec a;
     a.joint = joint;
     const bool hip = joint.find("hip") != std::string::npos;
-    a.torque_limit_n_m = hip ? p.at("hip_torque_limit").value : p.at("knee_torque_limit").value;
+    a.torque_limit_n_m =
+        p.at("torque_limit_scale").value * (hip ? p.at("hip_torque_limit").value : p.at("knee_torque_limit").value);
     a.velocity_limit_rad_s = 20.0;
     a.sea_natural_frequency_rad_s = 2.0 * M_PI * p.at("sea_bandwidth_hz").value;
     a.bandwidth_rad_s = a.sea_natural_frequency_rad_s;
@@ -42,6 +43,7 @@ ScenarioParameters robotParameters() {
   return {
       {"hip_torque_limit", {12.0, "N m", "hip actuator saturation (section 9.1)", 1e-6, 1e6}},
       {"knee_torque_limit", {18.0, "N m", "knee actuator saturation (section 9.1)", 1e-6, 1e6}},
+      {"torque_limit_scale", {1.0, "-", "multiplies both torque limits (for sweeps of the limit)", 1e-6, 1e6}},
       {"sea_bandwidth_hz", {20.0, "Hz", "SEA natural frequency w_n / 2 pi (and the bandlimited source's bandwidth)"}},
       {"ground_stiffness", {2.0e4, "N/m", "ground contact normal stiffness"}},
       {"friction", {0.8, "-", "Coulomb friction coefficient of the feet"}},

@@ -150,6 +150,22 @@ TEST(SpringTurkeyScenarios, StepCriteriaScaleWithTheSimulatedTime) {
   EXPECT_EQ(stepCriterionOf(runScenario(findScenario("stupid-walking"), o)).limit, ">= 1");
 }
 
+TEST(SpringTurkeyScenarios, WalkingNeedsSevenHertzAndFourFifthsOfTheThesisTorques) {
+  // The boundary configs/sweep-sea-walking-limits.toml maps (README): a 20 s walk at 0.6 m/s on
+  // SEAs passes at 7 Hz and falls at 5 Hz; passes at 0.8 of the 12 / 18 N m limits, not at 0.7.
+  const auto walks = [](double bandwidth_hz, double torque_scale) {
+    ScenarioRunOptions o;
+    o.control = ControlMode::kContinuous;
+    o.t_end_s = 20.0;
+    o.overrides = {{"sea_bandwidth_hz", bandwidth_hz}, {"torque_limit_scale", torque_scale}};
+    return runScenario(findScenario("walking"), o).pass;
+  };
+  EXPECT_TRUE(walks(7.0, 1.0));
+  EXPECT_FALSE(walks(5.0, 1.0));
+  EXPECT_TRUE(walks(20.0, 0.8));
+  EXPECT_FALSE(walks(20.0, 0.7));
+}
+
 TEST(SpringTurkeyScenarios, WalkingRejectsAPendulumThatCannotPassTheFoot) {
   try {
     findScenario("walking").build(withOverrides(findScenario("walking").parameters(), {{"entry_ratio", 1.2}}));
