@@ -80,10 +80,25 @@ std::vector<int> rootColumns(const vmc::RobotModel& model, const vmc::TraceTable
   return out;
 }
 
+/// The README's "Stupid Walking (ideal actuators)" table: the walk on ideal torque sources with the
+/// parameters tuned for them (the scenario's defaults before it moved to the 20 Hz SEAs, issue 12),
+/// so the table's figures stay comparable with the runs measured before.
+struct Measured {
+  std::string actuator;  ///< "": the scenario's default
+  std::map<std::string, double> overrides;
+};
+Measured measuredAs(const std::string& scenario) {
+  if (scenario != "stupid-walking") return {};
+  return {"ideal", {{"stride", 0.36}, {"single_support_fraction", 0.5}, {"over_foot", 0.12}, {"limp_delay", 0.04},
+                    {"push", 5.0}, {"swing_kp", 40.0}, {"swing_kd", 1.2}, {"swing_press", 0.0}}};
+}
+
 Run simulateOnce(const std::string& scenario_name, const Config& c) {
   const vmc::Scenario& scenario = vmc::findScenario(scenario_name);
-  vmc::ScenarioSetup setup = scenario.build(scenario.parameters());
-  const vmc::ActuatorKind kind = vmc::parseActuatorKind("actuator", setup.default_actuator);
+  const Measured measured = measuredAs(scenario_name);
+  vmc::ScenarioSetup setup = scenario.build(vmc::withOverrides(scenario.parameters(), measured.overrides));
+  const vmc::ActuatorKind kind =
+      vmc::parseActuatorKind("actuator", measured.actuator.empty() ? setup.default_actuator : measured.actuator);
   for (auto& a : setup.robot.actuators) a.kind = kind;
   vmc::SimulationOptions& o = setup.options;
   o.t_end_s = kSimulated_s;

@@ -112,13 +112,18 @@ TEST_P(WalkingAtCommandedSpeed, WalksAHundredStepsAtTheCommand) {
 
 INSTANTIATE_TEST_SUITE_P(SpringTurkeyScenarios, WalkingAtCommandedSpeed, ::testing::Values(0.5, 0.7));
 
+/// A run with the force law inside the ODE (~0.07 s wall per simulated second) on `actuator`.
+ScenarioRunOptions continuousRun(const std::string& actuator, double t_end_s) {
+  ScenarioRunOptions o;
+  o.actuator = actuator;
+  o.control = ControlMode::kContinuous;
+  o.t_end_s = t_end_s;
+  return o;
+}
+
 TEST(SpringTurkeyScenarios, WalkingKeepsItsSpeedOnIdealActuatorsToo) {
   // The default is the 20 Hz SEAs (the cases above); the same gains walk on ideal torque sources.
-  ScenarioRunOptions o;
-  o.actuator = "ideal";
-  o.control = ControlMode::kContinuous;
-  o.t_end_s = 60.0;
-  const ScenarioRun run = runScenario(findScenario("walking"), o);
+  const ScenarioRun run = runScenario(findScenario("walking"), continuousRun("ideal", 60.0));
   ASSERT_TRUE(run.pass) << describe(run);
   EXPECT_LT(std::abs(metric(run, "speed_error")), 0.01);
 }
@@ -133,10 +138,7 @@ const Criterion& stepCriterionOf(const ScenarioRun& run) {
 TEST(SpringTurkeyScenarios, StepCriteriaScaleWithTheSimulatedTime) {
   // Issue 12: walking's 100 steps are asked of a 70 s run; a 20 s run is judged at the same rate
   // (ceil(100 * 20 / 70) = 29 steps), not failed for lacking 100.
-  ScenarioRunOptions o;
-  o.actuator = "sea";
-  o.control = ControlMode::kContinuous;
-  o.t_end_s = 20.0;
+  ScenarioRunOptions o = continuousRun("sea", 20.0);
   const ScenarioRun walk = runScenario(findScenario("walking"), o);
   EXPECT_EQ(stepCriterionOf(walk).limit, ">= 29");
   EXPECT_GE(metric(walk, "steps"), 29);
@@ -154,9 +156,7 @@ TEST(SpringTurkeyScenarios, WalkingNeedsSevenHertzAndFourFifthsOfTheThesisTorque
   // The boundary configs/sweep-sea-walking-limits.toml maps (README): a 20 s walk at 0.6 m/s on
   // SEAs passes at 7 Hz and falls at 5 Hz; passes at 0.8 of the 12 / 18 N m limits, not at 0.7.
   const auto walks = [](double bandwidth_hz, double torque_scale) {
-    ScenarioRunOptions o;
-    o.control = ControlMode::kContinuous;
-    o.t_end_s = 20.0;
+    ScenarioRunOptions o = continuousRun("", 20.0);
     o.overrides = {{"sea_bandwidth_hz", bandwidth_hz}, {"torque_limit_scale", torque_scale}};
     return runScenario(findScenario("walking"), o).pass;
   };
