@@ -76,10 +76,15 @@ class AnalyzeJob : public EvaluationJob {
   ProblemConfig base_;
 };
 
+/// Scenario parameter overrides, one set per perturbed run ([[sim.perturbation]]).
+using Perturbations = std::vector<std::map<std::string, double>>;
+
 class SimulationJob : public EvaluationJob {
  public:
-  SimulationJob(const Scenario& scenario, ScenarioRunOptions options) : scenario_(scenario), options_(std::move(options)) {
+  SimulationJob(const Scenario& scenario, ScenarioRunOptions options, Perturbations perturbations)
+      : scenario_(scenario), options_(std::move(options)), perturbations_(std::move(perturbations)) {
     withOverrides(scenario_.parameters(), options_.overrides);  // names and values checked now
+    for (const auto& perturbation : perturbations_) withOverrides(scenario_.parameters(), perturbation);
     // The metric names come from the scenario itself: a very short run reports them.
     ScenarioRunOptions probe = options_;
     probe.t_end_s = 0.01;
@@ -97,6 +102,9 @@ class SimulationJob : public EvaluationJob {
         {"sim.rtol", exact(options_.relative_tolerance)},
         {"sim.max_steps", std::to_string(options_.max_steps)}};
     for (const auto& [key, value] : options_.overrides) r.emplace_back("base." + key, exact(value));
+    for (size_t i = 0; i < perturbations_.size(); ++i)
+      for (const auto& [key, value] : perturbations_[i])
+        r.emplace_back("sim.perturbation." + std::to_string(i + 1) + "." + key, exact(value));
     return r;
   }
   bool hasParameter(const std::string& name) const override { return scenario_.parameters().count(name) > 0; }
@@ -105,15 +113,40 @@ class SimulationJob : public EvaluationJob {
     const auto it = p.find(name);
     return it == p.end() || it->second.unit == "-" ? "" : it->second.unit;
   }
+  /// The run's own outputs, and with perturbations min_NAME and max_NAME of each over the nominal
+  /// run and every perturbed one: a worst case is min_steps, max_height_dev_max, max_fell.
   std::vector<std::string> outputNames() const override {
     std::vector<std::string> names = metrics_;
     for (const char* extra : {"pass", "fell", "complete", "sim_s", "wall_s"}) names.push_back(extra);
+    if (perturbations_.empty()) return names;
+    const size_t own = names.size();
+    for (const char* bound : {"min_", "max_"})
+      for (size_t i = 0; i < own; ++i) names.push_back(bound + names[i]);
     return names;
   }
   std::vector<double> evaluate(const std::vector<std::string>& names, const std::vector<double>& values,
                                const std::vector<std::string>& outputs) const override {
+    std::map<std::string, double> point;
+    for (size_t i = 0; i < names.size(); ++i) point[names[i]] = values[i];
+    std::map<std::string, double> v = runOutputs(point, {});
+    for (const auto& [name, value] : std::map<std::string, double>(v)) v["min_" + name] = v["max_" + name] = value;
+    for (const auto& perturbation : perturbations_)
+      for (const auto& [name, value] : runOutputs(point, perturbation)) {
+        v["min_" + name] = std::min(v["min_" + name], value);
+        v["max_" + name] = std::max(v["max_" + name], value);
+      }
+    std::vector<double> out;
+    for (const auto& name : outputs) out.push_back(v.count(name) ? v.at(name) : std::nan(""));
+    return out;
+  }
+
+ private:
+  /// One run at the point with a perturbation's parameters on top (they win over the point's).
+  std::map<std::string, double> runOutputs(const std::map<std::string, double>& point,
+                                           const std::map<std::string, double>& perturbation) const {
     ScenarioRunOptions o = options_;
-    for (size_t i = 0; i < names.size(); ++i) o.overrides[names[i]] = values[i];
+    for (const auto& [name, value] : point) o.overrides[name] = value;
+    for (const auto& [name, value] : perturbation) o.overrides[name] = value;
     const ScenarioRun run = runScenario(scenario_, o);
     if (!run.sim.complete) throw std::runtime_error(run.sim.failure);
     std::map<std::string, double> v(run.evaluation.metrics.begin(), run.evaluation.metrics.end());
@@ -122,20 +155,34 @@ class SimulationJob : public EvaluationJob {
     v["complete"] = run.sim.complete;
     v["sim_s"] = run.sim.t_reached_s;
     v["wall_s"] = run.sim.wall_s;
-    std::vector<double> out;
-    for (const auto& name : outputs) out.push_back(v.count(name) ? v.at(name) : std::nan(""));
-    return out;
+    return v;
   }
 
- private:
   const Scenario& scenario_;
   ScenarioRunOptions options_;
+  Perturbations perturbations_;
   std::vector<std::string> metrics_;
 };
 
+/// [[sim.perturbation]] tables: each a set of scenario parameters (numbers) for one more run.
+Perturbations simPerturbations(const toml::table& sim) {
+  Perturbations out;
+  const TomlTableReader t(sim, "[sim] ");
+  const std::vector<const toml::table*> tables = t.tableArray("perturbation");
+  for (size_t i = 0; i < tables.size(); ++i) {
+    const std::string prefix = "[[sim.perturbation]] " + std::to_string(i + 1);
+    if (tables[i]->empty()) throw ParameterError(prefix, "needs at least one scenario parameter");
+    std::map<std::string, double> p;
+    for (const auto& [raw, node] : *tables[i])
+      p[std::string(raw.str())] = tomlNodeNumber(node, prefix + " " + std::string(raw.str()), {-1e300, 1e300, false, false, false, ""});
+    out.push_back(p);
+  }
+  return out;
+}
+
 ScenarioRunOptions simOptions(const toml::table& sim) {
   const TomlTableReader t(sim, "[sim] ");
-  t.allowOnly({"scenario", "engine", "actuator", "control", "t_end"});
+  t.allowOnly({"scenario", "engine", "actuator", "control", "t_end", "perturbation"});
   ScenarioRunOptions o;
   o.engine = t.optionalString("engine", {"cvode", "mujoco"}).value_or("cvode") == "mujoco" ? SimulationEngine::kMujoco
                                                                                           : SimulationEngine::kCvode;
@@ -170,7 +217,7 @@ std::shared_ptr<const EvaluationJob> loadEvaluationJob(const toml::table& root, 
       const std::string name(raw.str());
       options.overrides[name] = tomlNodeNumber(node, "[base] " + name, {-1e300, 1e300, false, false, false, ""});
     }
-  return std::make_shared<SimulationJob>(scenario, options);
+  return std::make_shared<SimulationJob>(scenario, options, simPerturbations(*sim));
 }
 
 }  // namespace vmc

@@ -11,10 +11,14 @@
 //   actuator = ""            # "" (the scenario's), ideal, sea, bandlimited
 //   control = "sampled"      # or "continuous"
 //   t_end = 8.0              # s; 0: the scenario's
+//   [[sim.perturbation]]     # optional, any number: one more run per table with these scenario
+//   friction = 0.6           # parameters on top of the point's (robust tuning: the worst case)
 //
 // Simulation outputs: every metric the scenario reports (steps, mean_speed, ...), and pass (1/0:
 // completed with every criterion met), fell (1/0), complete (1/0), sim_s, wall_s. A run the
 // integrator could not finish throws, so the sweep records its message in the error column.
+// With perturbations every output NAME also comes as min_NAME and max_NAME over the nominal run
+// and the perturbed ones (min_steps, max_height_dev_max, max_fell: the worst cases).
 
 #include <memory>
 #include <string>

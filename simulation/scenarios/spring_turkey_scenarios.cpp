@@ -220,8 +220,38 @@ ScenarioParameters walkingParameters() {
             {"k_pitch", {d.body.k_pitch_n_m_per_rad, "N m/rad", "torsional spring on the pitch"}},
             {"b_pitch", {d.body.b_pitch_n_m_s_per_rad, "N m s/rad", "torsional damper"}},
             {"gravity_force", {d.body.gravity_force_n, "N", "vertical virtual force: the robot's weight"}},
-            {"initial_speed", {0.4, "m/s", "the slight push that starts the walk"}}});
+            {"initial_speed", {0.4, "m/s", "the slight push that starts the walk"}},
+            // Perturbations the controller does not know of (robust tuning, issue 12).
+            {"torso_mass_scale", {1.0, "-", "the torso's mass and inertia times this (the controller still assumes 98.1 N)", 0.1, 10.0}},
+            {"shove_impulse", {0.0, "N s", "sagittal push on the torso (+x forward), a half-sine pulse"}},
+            {"shove_time", {3.0, "s", "when the push starts (mid-walk)", 0.0, 1e6}},
+            {"shove_duration", {0.1, "s", "the push's duration", 1e-3, 10.0}}});
   return p;
+}
+
+/// The model with the torso's mass and rotational inertia scaled (a private copy: the shared one
+/// is never modified), and derived constants recomputed.
+std::shared_ptr<const RobotModel> withTorsoMassScaled(const std::shared_ptr<const RobotModel>& shared, double scale) {
+  if (scale == 1.0) return shared;
+  std::shared_ptr<const RobotModel> own = RobotModel::load(shared->path());
+  mjModel* m = const_cast<mjModel*>(own->mj());
+  const int torso = own->bodyId("torso");
+  m->body_mass[torso] *= scale;
+  for (int k = 0; k < 3; ++k) m->body_inertia[3 * torso + k] *= scale;
+  mjData* d = mj_makeData(m);
+  mj_setConst(m, d);
+  mj_deleteData(d);
+  return own;
+}
+
+/// A sagittal half-sine push on the torso: peak = pi impulse / (2 duration).
+ExternalWrench torsoShove(double impulse_n_s, double t0_s, double duration_s) {
+  const double peak = M_PI * impulse_n_s / (2.0 * duration_s);
+  return {"torso", [peak, t0_s, duration_s](double t) {
+            Eigen::Matrix<double, 6, 1> w = Eigen::Matrix<double, 6, 1>::Zero();
+            if (t > t0_s && t < t0_s + duration_s) w(0) = peak * std::sin(M_PI * (t - t0_s) / duration_s);
+            return w;
+          }};
 }
 
 WalkingController::Parameters walkingController(const ScenarioParameters& p) {
@@ -380,6 +410,9 @@ std::vector<TraceFigureSpec> walkingFigures(const std::string& name, const std::
 ScenarioSetup walkingSetup(const ScenarioParameters& p, WalkingController::Parameters c) {
   ScenarioSetup s;
   s.robot = springTurkeyRobot(p);
+  s.robot.model = withTorsoMassScaled(s.robot.model, p.at("torso_mass_scale").value);
+  if (p.at("shove_impulse").value != 0.0)
+    s.robot.external_wrenches.push_back(torsoShove(p.at("shove_impulse").value, p.at("shove_time").value, p.at("shove_duration").value));
   // Single support on the left foot, a little ahead of the hip; the right foot just lifted behind.
   const double sink = 9.81 * kGeometry.total_mass_kg / s.robot.contact.stiffness_n_per_m;
   const double hip_z = c.height_m - sink;

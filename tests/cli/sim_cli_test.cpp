@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -299,6 +301,43 @@ TEST(SimSweep, AnInvalidPointIsARowWithItsErrorAndTheSweepGoesOn) {
   fs::remove(csv);
 }
 
+double jsonMetric(const std::string& args, const std::string& name) {
+  const CommandResult r = vmc(args + " --json");
+  EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.err;
+  return nlohmann::json::parse(r.out)["metrics"][name].get<double>();
+}
+
+TEST(SimSweep, PerturbationsGiveTheWorstCaseOverTheirRuns) {
+  // Issue 12's robust objective: min_ and max_ of an output over the nominal run and each
+  // [[sim.perturbation]] (whose parameters win over the point's), the same as separate runs.
+  const fs::path spec = scratch("perturbed.toml"), csv = scratch("perturbed.csv");
+  std::ofstream(spec) << "job = \"sim\"\noutputs = [\"mean_speed\", \"min_mean_speed\", \"max_mean_speed\", \"max_fell\"]\n"
+                         "[sim]\nscenario = \"stupid-walking\"\ncontrol = \"continuous\"\nt_end = 1.0\n"
+                         "[[sim.perturbation]]\ninitial_speed = 0.3\n[[sim.perturbation]]\ninitial_speed = 0.5\n"
+                         "[[parameter]]\nname = \"initial_speed\"\ngrid = \"list\"\nvalues = [0.4]\n";
+  const CommandResult r = vmc("sweep " + spec.string() + " -j 1 --out " + csv.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = readCsv(csv);
+  ASSERT_EQ(rows.size(), 2u);
+  const auto& head = rows.front();
+  const auto value = [&](const std::string& n) { return std::stod(rows[1][std::find(head.begin(), head.end(), n) - head.begin()]); };
+  const std::string run = "sim stupid-walking --control continuous --t-end 1 --set initial_speed=";
+  const double slow = jsonMetric(run + "0.3", "mean_speed"), nominal = jsonMetric(run + "0.4", "mean_speed"),
+               fast = jsonMetric(run + "0.5", "mean_speed");
+  EXPECT_NEAR(value("mean_speed"), nominal, 1e-6);
+  EXPECT_NEAR(value("min_mean_speed"), std::min({slow, nominal, fast}), 1e-6);
+  EXPECT_NEAR(value("max_mean_speed"), std::max({slow, nominal, fast}), 1e-6);
+  EXPECT_LT(value("min_mean_speed"), value("max_mean_speed"));
+  // A perturbation naming no parameter of the scenario is refused by name before any run.
+  std::ofstream(spec) << "job = \"sim\"\n[sim]\nscenario = \"stupid-walking\"\n[[sim.perturbation]]\nfricton = 0.6\n"
+                         "[[parameter]]\nname = \"stride\"\ngrid = \"list\"\nvalues = [0.3]\n";
+  const CommandResult bad = vmc("sweep " + spec.string());
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("fricton"), std::string::npos) << bad.err;
+  fs::remove(spec);
+  fs::remove(csv);
+}
+
 TEST(SimSweep, SpecErrorsNameTheKey) {
   const fs::path spec = scratch("typo.toml");
   std::ofstream(spec) << "job = \"sim\"\n[sim]\nscenario = \"stupid-walking\"\n[[parameter]]\nname = \"strid\"\n"
@@ -319,6 +358,26 @@ TEST(SimTune, HeightTrackingImprovesWhileStillWalking) {
   EXPECT_GE(j["best"]["constraints"]["steps"].get<double>(), 8.0);
   EXPECT_LE(j["best"]["constraints"]["saturated_fraction"].get<double>(), 0.2);
   EXPECT_FALSE(j["history"].empty());
+}
+
+TEST(SimTune, RobustWalkingGainsHoldOverEveryPerturbation) {
+  // configs/tune-walking-robust.toml: the worst case over nine walks per evaluation (README).
+  const CommandResult r = vmc("tune " + std::string(VMC_SOURCE_DIR) + "/configs/tune-walking-robust.toml -j 2 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["best"]["feasible"].get<bool>());
+  EXPECT_LT(j["best"]["objective"].get<double>(), 0.8 * j["start"]["objective"].get<double>());
+  EXPECT_GE(j["best"]["constraints"]["min_steps"].get<double>(), 8.0);
+  EXPECT_EQ(j["best"]["constraints"]["max_fell"].get<double>(), 0.0);
+  EXPECT_LE(j["best"]["constraints"]["max_saturated_fraction"].get<double>(), 0.05);
+  // The README quotes the start's and the best's worst height deviation in cm.
+  std::ifstream readme(std::string(VMC_SOURCE_DIR) + "/README.md");
+  const std::string text((std::istreambuf_iterator<char>(readme)), std::istreambuf_iterator<char>());
+  char quote[96];
+  std::snprintf(quote, sizeof quote, "(worst %.2f cm) to", 100.0 * j["start"]["objective"].get<double>());
+  EXPECT_NE(text.find(quote), std::string::npos) << quote;
+  std::snprintf(quote, sizeof quote, "(worst %.2f cm", 100.0 * j["best"]["objective"].get<double>());
+  EXPECT_NE(text.find(quote), std::string::npos) << quote;
 }
 
 }  // namespace
