@@ -6,6 +6,7 @@
 // Run times (Release, one core of a shared two-core machine): knee bends ~1 s (sampled, 6 s),
 // Stupid Walking ~2 s (sampled, 8 s), each walking run ~3-6 s (continuous control, 60 s).
 #include <cmath>
+#include <map>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -93,6 +94,27 @@ TEST(SpringTurkeyScenarios, StupidWalkingOnSeasSurvivesTheStartAndTheGround) {
     const ScenarioRun run = runScenario(findScenario("stupid-walking"), o);
     EXPECT_TRUE(run.pass) << name << " = " << value << describe(run);
   }
+}
+
+TEST(SpringTurkeyScenarios, StupidWalkingIsTunedToItsActuatorsAndHasNothingToRecoverWith) {
+  // The README's fragility, as the thesis found it ("extremely dependent on initial conditions,
+  // ground conditions, etc."): the SEA-tuned parameters do not walk on other actuators, and the
+  // robust tune's perturbations that walking survives make Stupid Walking fail.
+  const auto run = [](const std::string& actuator, const std::map<std::string, double>& overrides) {
+    ScenarioRunOptions o;
+    o.actuator = actuator;
+    o.control = ControlMode::kContinuous;
+    o.overrides = overrides;
+    return runScenario(findScenario("stupid-walking"), o);
+  };
+  const ScenarioRun ideal = run("ideal", {});
+  EXPECT_FALSE(ideal.pass);
+  EXPECT_LE(metric(ideal, "steps"), 6);
+  EXPECT_FALSE(run("", {{"sea_bandwidth_hz", 30.0}}).pass);
+  EXPECT_FALSE(run("", {{"sea_bandwidth_hz", 60.0}}).pass);
+  EXPECT_FALSE(run("", {{"shove_impulse", 2.0}}).sim.stop_reason.empty()) << "a 2 N s push at 3 s: falls";
+  EXPECT_FALSE(run("", {{"shove_impulse", -2.0}}).sim.stop_reason.empty());
+  EXPECT_GT(metric(run("", {{"torso_mass_scale", 1.1}}), "height_dev_max"), 0.04);
 }
 
 class WalkingAtCommandedSpeed : public ::testing::TestWithParam<double> {};
