@@ -2,6 +2,7 @@
 // extension with speed control (the future work of section 9.4).
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "models/parameter_error.hpp"
 #include "simulation/controllers/spring_turkey_controllers.hpp"
@@ -28,7 +29,8 @@ RobotSetup springTurkeyRobot(const ScenarioParameters& p) {
     JointActuatorSpec a;
     a.joint = joint;
     const bool hip = joint.find("hip") != std::string::npos;
-    a.torque_limit_n_m = hip ? p.at("hip_torque_limit").value : p.at("knee_torque_limit").value;
+    a.torque_limit_n_m =
+        p.at("torque_limit_scale").value * (hip ? p.at("hip_torque_limit").value : p.at("knee_torque_limit").value);
     a.velocity_limit_rad_s = 20.0;
     a.sea_natural_frequency_rad_s = 2.0 * M_PI * p.at("sea_bandwidth_hz").value;
     a.bandwidth_rad_s = a.sea_natural_frequency_rad_s;
@@ -41,6 +43,7 @@ ScenarioParameters robotParameters() {
   return {
       {"hip_torque_limit", {12.0, "N m", "hip actuator saturation (section 9.1)", 1e-6, 1e6}},
       {"knee_torque_limit", {18.0, "N m", "knee actuator saturation (section 9.1)", 1e-6, 1e6}},
+      {"torque_limit_scale", {1.0, "-", "multiplies both torque limits (for sweeps of the limit)", 1e-6, 1e6}},
       {"sea_bandwidth_hz", {20.0, "Hz", "SEA natural frequency w_n / 2 pi (and the bandlimited source's bandwidth)"}},
       {"ground_stiffness", {2.0e4, "N/m", "ground contact normal stiffness"}},
       {"friction", {0.8, "-", "Coulomb friction coefficient of the feet"}},
@@ -217,8 +220,38 @@ ScenarioParameters walkingParameters() {
             {"k_pitch", {d.body.k_pitch_n_m_per_rad, "N m/rad", "torsional spring on the pitch"}},
             {"b_pitch", {d.body.b_pitch_n_m_s_per_rad, "N m s/rad", "torsional damper"}},
             {"gravity_force", {d.body.gravity_force_n, "N", "vertical virtual force: the robot's weight"}},
-            {"initial_speed", {0.4, "m/s", "the slight push that starts the walk"}}});
+            {"initial_speed", {0.4, "m/s", "the slight push that starts the walk"}},
+            // Perturbations the controller does not know of (robust tuning, issue 12).
+            {"torso_mass_scale", {1.0, "-", "the torso's mass and inertia times this (the controller still assumes 98.1 N)", 0.1, 10.0}},
+            {"shove_impulse", {0.0, "N s", "sagittal push on the torso (+x forward), a half-sine pulse"}},
+            {"shove_time", {3.0, "s", "when the push starts (mid-walk)", 0.0, 1e6}},
+            {"shove_duration", {0.1, "s", "the push's duration", 1e-3, 10.0}}});
   return p;
+}
+
+/// The model with the torso's mass and rotational inertia scaled (a private copy: the shared one
+/// is never modified), and derived constants recomputed.
+std::shared_ptr<const RobotModel> withTorsoMassScaled(const std::shared_ptr<const RobotModel>& shared, double scale) {
+  if (scale == 1.0) return shared;
+  std::shared_ptr<const RobotModel> own = RobotModel::load(shared->path());
+  mjModel* m = const_cast<mjModel*>(own->mj());
+  const int torso = own->bodyId("torso");
+  m->body_mass[torso] *= scale;
+  for (int k = 0; k < 3; ++k) m->body_inertia[3 * torso + k] *= scale;
+  mjData* d = mj_makeData(m);
+  mj_setConst(m, d);
+  mj_deleteData(d);
+  return own;
+}
+
+/// A sagittal half-sine push on the torso: peak = pi impulse / (2 duration).
+ExternalWrench torsoShove(double impulse_n_s, double t0_s, double duration_s) {
+  const double peak = M_PI * impulse_n_s / (2.0 * duration_s);
+  return {"torso", [peak, t0_s, duration_s](double t) {
+            Eigen::Matrix<double, 6, 1> w = Eigen::Matrix<double, 6, 1>::Zero();
+            if (t > t0_s && t < t0_s + duration_s) w(0) = peak * std::sin(M_PI * (t - t0_s) / duration_s);
+            return w;
+          }};
 }
 
 WalkingController::Parameters walkingController(const ScenarioParameters& p) {
@@ -240,14 +273,24 @@ WalkingController::Parameters walkingController(const ScenarioParameters& p) {
 }
 
 /// Stupid walking's own walking parameters (section 9.3: "nominal stride length and percent of
-/// stride length spent in single support", found by trial and error as on the robot).
+/// stride length spent in single support", found by trial and error as on the robot). The
+/// defaults walk on the thesis's 20 Hz SEAs with its 12 / 18 N m limits: found by a machine search
+/// (Latin hypercube, then each candidate judged by its worst case over initial push 0.32-0.48 m/s
+/// and friction 0.6-1.0; README "Stupid Walking on the 20 Hz SEAs"): a long limp delay (110 ms:
+/// the 20 Hz swing leg needs it to land before double support loads it), a short stride with
+/// two thirds of it in single support, stiffer swing springs than the ideal-actuator walk, and
+/// the swing path pressing 2 cm into the ground so the lagging foot lands instead of hovering.
 ScenarioParameters stupidWalkingParameters() {
   ScenarioParameters p = walkingParameters();
-  const WalkingController::Parameters d;
-  p.insert({{"stride", {d.stride_m, "m", "nominal stride length"}},
-            {"single_support_fraction", {d.single_support_fraction, "-", "fraction of the stride travelled in single support"}},
-            {"over_foot", {0.12, "m", "single support starts when the body is this close behind the front foot"}},
-            {"limp_delay", {d.limp_delay_s, "s", "SUPPORT2 delay with the swing leg limp"}}});
+  p["push"].value = 6.5;
+  p["swing_kp"].value = 48.0;
+  p["swing_kd"].value = 1.45;
+  p.insert({{"stride", {0.315, "m", "nominal stride length"}},
+            {"single_support_fraction", {0.67, "-", "fraction of the stride travelled in single support"}},
+            {"over_foot", {0.14, "m", "single support starts when the body is this close behind the front foot"}},
+            {"limp_delay", {0.11, "s", "SUPPORT2 delay with the swing leg limp"}},
+            {"swing_set_point_rate", {0.0, "-", "1: swing dampers relative to the set point's rate (else to rest)"}},
+            {"swing_press", {0.02, "m", "swing path ends this far below the ground"}}});
   return p;
 }
 
@@ -257,6 +300,8 @@ WalkingController::Parameters stupidWalkingController(const ScenarioParameters& 
   c.single_support_fraction = p.at("single_support_fraction").value;
   c.over_foot_m = p.at("over_foot").value;
   c.limp_delay_s = p.at("limp_delay").value;
+  c.swing_set_point_rate = p.at("swing_set_point_rate").value != 0.0;
+  c.swing_press_m = p.at("swing_press").value;
   requirePositive("stride", c.stride_m, "m");
   requireNonNegative("limp_delay", c.limp_delay_s, "s");
   if (!(c.single_support_fraction > 0.0 && c.single_support_fraction < 1.0))
@@ -321,6 +366,16 @@ WalkStats walkStats(const TraceTable& t, double nominal_height, int steady_after
   return w;
 }
 
+/// The step criterion at the rate the default run asks for: `target` steps in `reference_s` of
+/// simulated time (the scenario's default duration), scaled to the run's own end time t_end
+/// (--t-end or the duration parameter), so a shorter run is judged at the same steps per second.
+Criterion stepCriterion(int steps, double target, double reference_s, double t_end_s) {
+  const double required = std::ceil(target * t_end_s / reference_s - 1e-9);
+  std::ostringstream name;
+  name << "steps (support transitions; " << target << " per " << reference_s << " s)";
+  return atLeast(name.str(), steps, std::max(1.0, required));
+}
+
 /// Table 9.1's states by name, for the state-machine panel's axis.
 std::vector<std::pair<int, std::string>> walkStateNames() {
   return {{static_cast<int>(WalkState::kDoubleSupport), "double support"},
@@ -355,6 +410,9 @@ std::vector<TraceFigureSpec> walkingFigures(const std::string& name, const std::
 ScenarioSetup walkingSetup(const ScenarioParameters& p, WalkingController::Parameters c) {
   ScenarioSetup s;
   s.robot = springTurkeyRobot(p);
+  s.robot.model = withTorsoMassScaled(s.robot.model, p.at("torso_mass_scale").value);
+  if (p.at("shove_impulse").value != 0.0)
+    s.robot.external_wrenches.push_back(torsoShove(p.at("shove_impulse").value, p.at("shove_time").value, p.at("shove_duration").value));
   // Single support on the left foot, a little ahead of the hip; the right foot just lifted behind.
   const double sink = 9.81 * kGeometry.total_mass_kg / s.robot.contact.stiffness_n_per_m;
   const double hip_z = c.height_m - sink;
@@ -372,6 +430,9 @@ ScenarioSetup walkingSetup(const ScenarioParameters& p, WalkingController::Param
   return s;
 }
 
+/// Default simulated times, which the step targets are stated for.
+constexpr double kStupidWalkingDuration_s = 8.0, kWalkingDuration_s = 70.0;
+
 class StupidWalking : public Scenario {
  public:
   std::string name() const override { return "stupid-walking"; }
@@ -380,18 +441,20 @@ class StupidWalking : public Scenario {
   }
   ScenarioParameters parameters() const override {
     ScenarioParameters p = stupidWalkingParameters();
-    p.insert({"duration", {8.0, "s", "simulated time"}});
+    p.insert({{"duration", {kStupidWalkingDuration_s, "s", "simulated time"}},
+              {"target_steps", {8.0, "-", "steps to walk in 8 s (the thesis's 8); another run length scales it", 0.0, 1e6}}});
     return p;
   }
   ScenarioSetup build(const ScenarioParameters& p) const override {
     ScenarioSetup s = walkingSetup(p, stupidWalkingController(p));
+    s.default_actuator = "sea";  // the thesis robot's 20 Hz SEAs (section 9.1)
     s.options.t_end_s = p.at("duration").value;
-    const double height = p.at("height").value;
-    s.evaluate = [height](const SimulationResult& r) {
+    const double height = p.at("height").value, target = p.at("target_steps").value;
+    s.evaluate = [height, target](const SimulationResult& r) {
       const WalkStats w = walkStats(r.trace, height, 1);
       const TraceStats st = traceStats(r.trace);
       ScenarioEvaluation e;
-      e.criteria = {atLeast("steps (support transitions)", w.steps, 8),
+      e.criteria = {stepCriterion(w.steps, target, kStupidWalkingDuration_s, r.t_end_s),
                     within("average speed", w.mean_speed, 0.5, 0.7, "m/s"),
                     atMost("height deviation from 52 cm", w.height_dev, 0.04, "m"),
                     atMost("pitch magnitude", w.pitch_max, 0.15, "rad"),
@@ -430,14 +493,15 @@ class Walking : public Scenario {
               {"touchdown_timeout", {0.2, "s", "with the switch: double support anyway after this"}},
               {"swing_set_point_rate", {1.0, "-", "1: swing dampers relative to the set point's rate"}},
               {"swing_press", {0.01, "m", "swing path ends this far below the ground"}},
-              {"target_steps", {100.0, "-", "steps to walk"}},
-              {"duration", {70.0, "s", "simulated time (about 130 steps)"}}});
+              {"target_steps", {100.0, "-", "steps to walk in 70 s; another run length scales it", 0.0, 1e6}},
+              {"duration", {kWalkingDuration_s, "s", "simulated time (about 130 steps)"}}});
     return p;
   }
   ScenarioSetup build(const ScenarioParameters& p) const override {
     const WalkingController::Parameters c = speedControlledController(p);
     const SpeedControl& v = c.speed;
     ScenarioSetup s = walkingSetup(p, c);
+    s.default_actuator = "sea";  // the thesis robot's 20 Hz SEAs (section 9.1)
     s.options.t_end_s = p.at("duration").value;
     s.options.trace_period_s = 0.01;
     const double height = c.height_m, command = v.command_m_s, target = p.at("target_steps").value;
@@ -445,7 +509,8 @@ class Walking : public Scenario {
       const WalkStats w = walkStats(r.trace, height, 10);
       const TraceStats st = traceStats(r.trace);
       ScenarioEvaluation e;
-      e.criteria = {atLeast("steps (support transitions)", w.steps, target),
+      e.criteria = {stepCriterion(w.steps, target, kWalkingDuration_s, r.t_end_s),
+                    atMost("mean speed error |mean v - v_cmd|", std::abs(w.mean_speed - command), 0.05, "m/s"),
                     atMost("speed error after 10 steps |v - v_cmd|", std::abs(w.steady_speed - command), 0.05, "m/s"),
                     atMost("height deviation from nominal", w.height_dev, 0.05, "m"),
                     atMost("fell", r.stop_reason.empty() ? 0.0 : 1.0, 0.0)};

@@ -1,11 +1,12 @@
-// Spring Turkey (thesis chapter 9) end to end through runScenario: knee bends on series elastic
-// actuators (section 9.2), Stupid Walking as the thesis ran it (section 9.3: no speed control),
+// Spring Turkey (thesis chapter 9) end to end through runScenario, all on the robot's 20 Hz series
+// elastic actuators by default: knee bends (section 9.2), Stupid Walking as the thesis ran it (section 9.3: no speed control),
 // and the walking extension with speed control (section 9.4's future work) at two commanded
 // speeds; plus the mass-centre estimate the speed control's inverted pendulum is measured with.
 //
 // Run times (Release, one core of a shared two-core machine): knee bends ~1 s (sampled, 6 s),
 // Stupid Walking ~2 s (sampled, 8 s), each walking run ~3-6 s (continuous control, 60 s).
 #include <cmath>
+#include <map>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -65,17 +66,55 @@ TEST(SpringTurkeyScenarios, KneeBendsFollowTheSetPointOnSeriesElasticActuators) 
   EXPECT_LT(metric(run, "foot_slip_max"), 0.005);
 }
 
-TEST(SpringTurkeyScenarios, StupidWalkingWalksTheThesisStepsWithAConstantPush) {
-  const ScenarioRun run = runScenario(findScenario("stupid-walking"), {});  // ideal, sampled, 8 s
+TEST(SpringTurkeyScenarios, StupidWalkingWalksTheThesisStepsOnItsSeriesElasticActuators) {
+  // Section 9.3 on the robot's own actuators: 20 Hz SEAs, 12 N m hips, 18 N m knees, sampled at 1 kHz.
+  const ScenarioRun run = runScenario(findScenario("stupid-walking"), {});
+  EXPECT_EQ(run.actuator, "sea");
   ASSERT_TRUE(run.pass) << describe(run);
   EXPECT_GE(metric(run, "steps"), 10);  // the thesis: 8 steps in 5 s
-  EXPECT_NEAR(metric(run, "mean_speed"), 0.63, 0.03);
-  EXPECT_LT(metric(run, "height_dev_max"), 0.035);
-  // No speed control: the double-support force is the constant 5 N push (zero in single support).
+  EXPECT_NEAR(metric(run, "mean_speed"), 0.6, 0.05);
+  EXPECT_LT(metric(run, "height_dev_max"), 0.03);
+  EXPECT_LT(metric(run, "pitch_max"), 0.05);
+  EXPECT_GT(metric(run, "knee_saturated_fraction"), 0.0);  // "the knee actuators occasionally became saturated"
+  EXPECT_LT(metric(run, "knee_saturated_fraction"), 0.1);
+  // No speed control: the double-support force is the constant 6.5 N push (zero in single support).
   std::set<double> pushes;
   const TraceTable& t = run.sim.trace;
   for (const auto& row : t.rows) pushes.insert(row[t.column("push_n")]);
-  EXPECT_EQ(pushes, (std::set<double>{0.0, 5.0}));
+  EXPECT_EQ(pushes, (std::set<double>{0.0, 6.5}));
+}
+
+TEST(SpringTurkeyScenarios, StupidWalkingOnSeasSurvivesTheStartAndTheGround) {
+  // The defaults were chosen by their worst case over these perturbations (README): each walks.
+  for (const auto& [name, value] : std::vector<std::pair<std::string, double>>{
+           {"initial_speed", 0.32}, {"initial_speed", 0.48}, {"friction", 0.6}, {"friction", 1.0}}) {
+    ScenarioRunOptions o;
+    o.control = ControlMode::kContinuous;  // 0.4 s wall each
+    o.overrides = {{name, value}};
+    const ScenarioRun run = runScenario(findScenario("stupid-walking"), o);
+    EXPECT_TRUE(run.pass) << name << " = " << value << describe(run);
+  }
+}
+
+TEST(SpringTurkeyScenarios, StupidWalkingIsTunedToItsActuatorsAndHasNothingToRecoverWith) {
+  // The README's fragility, as the thesis found it ("extremely dependent on initial conditions,
+  // ground conditions, etc."): the SEA-tuned parameters do not walk on other actuators, and the
+  // robust tune's perturbations that walking survives make Stupid Walking fail.
+  const auto run = [](const std::string& actuator, const std::map<std::string, double>& overrides) {
+    ScenarioRunOptions o;
+    o.actuator = actuator;
+    o.control = ControlMode::kContinuous;
+    o.overrides = overrides;
+    return runScenario(findScenario("stupid-walking"), o);
+  };
+  const ScenarioRun ideal = run("ideal", {});
+  EXPECT_FALSE(ideal.pass);
+  EXPECT_LE(metric(ideal, "steps"), 6);
+  EXPECT_FALSE(run("", {{"sea_bandwidth_hz", 30.0}}).pass);
+  EXPECT_FALSE(run("", {{"sea_bandwidth_hz", 60.0}}).pass);
+  EXPECT_FALSE(run("", {{"shove_impulse", 2.0}}).sim.stop_reason.empty()) << "a 2 N s push at 3 s: falls";
+  EXPECT_FALSE(run("", {{"shove_impulse", -2.0}}).sim.stop_reason.empty());
+  EXPECT_GT(metric(run("", {{"torso_mass_scale", 1.1}}), "height_dev_max"), 0.04);
 }
 
 class WalkingAtCommandedSpeed : public ::testing::TestWithParam<double> {};
@@ -95,15 +134,58 @@ TEST_P(WalkingAtCommandedSpeed, WalksAHundredStepsAtTheCommand) {
 
 INSTANTIATE_TEST_SUITE_P(SpringTurkeyScenarios, WalkingAtCommandedSpeed, ::testing::Values(0.5, 0.7));
 
-TEST(SpringTurkeyScenarios, WalkingKeepsItsSpeedOnSeriesElasticActuators) {
-  // The virtual components of the walking controller are slow enough for 20 Hz SEAs (chapters 6-8).
+/// A run with the force law inside the ODE (~0.07 s wall per simulated second) on `actuator`.
+ScenarioRunOptions continuousRun(const std::string& actuator, double t_end_s) {
   ScenarioRunOptions o;
-  o.actuator = "sea";
+  o.actuator = actuator;
   o.control = ControlMode::kContinuous;
-  o.t_end_s = 60.0;
-  const ScenarioRun run = runScenario(findScenario("walking"), o);
+  o.t_end_s = t_end_s;
+  return o;
+}
+
+TEST(SpringTurkeyScenarios, WalkingKeepsItsSpeedOnIdealActuatorsToo) {
+  // The default is the 20 Hz SEAs (the cases above); the same gains walk on ideal torque sources.
+  const ScenarioRun run = runScenario(findScenario("walking"), continuousRun("ideal", 60.0));
   ASSERT_TRUE(run.pass) << describe(run);
   EXPECT_LT(std::abs(metric(run, "speed_error")), 0.01);
+}
+
+/// The step criterion of a run, by its name's start.
+const Criterion& stepCriterionOf(const ScenarioRun& run) {
+  for (const Criterion& c : run.evaluation.criteria)
+    if (c.name.rfind("steps", 0) == 0) return c;
+  throw std::out_of_range("no step criterion");
+}
+
+TEST(SpringTurkeyScenarios, StepCriteriaScaleWithTheSimulatedTime) {
+  // Issue 12: walking's 100 steps are asked of a 70 s run; a 20 s run is judged at the same rate
+  // (ceil(100 * 20 / 70) = 29 steps), not failed for lacking 100.
+  ScenarioRunOptions o = continuousRun("sea", 20.0);
+  const ScenarioRun walk = runScenario(findScenario("walking"), o);
+  EXPECT_EQ(stepCriterionOf(walk).limit, ">= 29");
+  EXPECT_GE(metric(walk, "steps"), 29);
+  EXPECT_TRUE(walk.pass) << describe(walk);
+  // The duration parameter scales it the same way, and so does a stupid-walking run of 3 s (8 per 8 s).
+  o.t_end_s = 0.0;
+  o.overrides = {{"duration", 3.0}};
+  o.actuator = "";
+  EXPECT_EQ(stepCriterionOf(runScenario(findScenario("stupid-walking"), o)).limit, ">= 3");
+  o.t_end_s = 0.5;
+  EXPECT_EQ(stepCriterionOf(runScenario(findScenario("stupid-walking"), o)).limit, ">= 1");
+}
+
+TEST(SpringTurkeyScenarios, WalkingNeedsSevenHertzAndFourFifthsOfTheThesisTorques) {
+  // The boundary configs/sweep-sea-walking-limits.toml maps (README): a 20 s walk at 0.6 m/s on
+  // SEAs passes at 7 Hz and falls at 5 Hz; passes at 0.8 of the 12 / 18 N m limits, not at 0.7.
+  const auto walks = [](double bandwidth_hz, double torque_scale) {
+    ScenarioRunOptions o = continuousRun("", 20.0);
+    o.overrides = {{"sea_bandwidth_hz", bandwidth_hz}, {"torque_limit_scale", torque_scale}};
+    return runScenario(findScenario("walking"), o).pass;
+  };
+  EXPECT_TRUE(walks(7.0, 1.0));
+  EXPECT_FALSE(walks(5.0, 1.0));
+  EXPECT_TRUE(walks(20.0, 0.8));
+  EXPECT_FALSE(walks(20.0, 0.7));
 }
 
 TEST(SpringTurkeyScenarios, WalkingRejectsAPendulumThatCannotPassTheFoot) {
