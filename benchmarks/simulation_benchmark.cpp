@@ -36,7 +36,7 @@
 
 namespace {
 
-const std::vector<std::string> kScenarios = {"knee-bends", "stupid-walking"};
+const std::vector<std::string> kScenarios = {"knee-bends", "stupid-walking", "trot-omni"};
 constexpr double kSimulated_s = 1.0;
 constexpr int kRepeats = 2;
 constexpr double kTargetError_m = 1e-4, kTargetRatio = 5.0;

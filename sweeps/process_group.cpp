@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 #include <exception>
+#include <mutex>
 #include <stdexcept>
 
 #ifdef VMC_WITH_MPI
@@ -12,6 +13,14 @@ namespace vmc {
 
 namespace {
 bool launchedByMpirun() { return std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMI_SIZE"); }
+
+/// One MPI call at a time from this process, whichever thread and object makes it
+/// (MPI_THREAD_SERIALIZED): two counters, each with a lock of its own, let two worker threads
+/// into MPI at once.
+std::mutex& mpiCallLock() {
+  static std::mutex lock;
+  return lock;
+}
 }  // namespace
 
 ProcessGroup::ProcessGroup() {
@@ -94,7 +103,7 @@ SharedCounter::~SharedCounter() {
 long SharedCounter::fetchAdd(long increment) {
 #ifdef VMC_WITH_MPI
   if (window_) {
-    const std::lock_guard<std::mutex> serialised(lock_);
+    const std::lock_guard<std::mutex> serialised(mpiCallLock());
     long before = 0;
     MPI_Win_lock(MPI_LOCK_SHARED, 0, 0, window_->win);
     MPI_Fetch_and_op(&increment, &before, MPI_LONG, 0, 0, MPI_SUM, window_->win);

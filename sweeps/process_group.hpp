@@ -5,7 +5,6 @@
 
 #include <atomic>
 #include <memory>
-#include <mutex>
 
 namespace vmc {
 
@@ -50,7 +49,6 @@ class SharedCounter {
  private:
   struct Window;
   std::unique_ptr<Window> window_;
-  std::mutex lock_;  ///< one MPI call at a time from this process (MPI_THREAD_SERIALIZED)
   std::atomic<long> local_{0};
 };
 

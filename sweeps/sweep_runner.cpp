@@ -194,15 +194,20 @@ SweepSummary runSweep(const SweepSpec& spec, const SweepOptions& options, const 
   const ProgressBar progress(options.progress && group.rank() == 0, "vmc sweep");
   runParallel(static_cast<size_t>(options.threads), options.threads, [&](size_t) {
     try {
-      for (long first; !stop && (first = next_chunk.fetchAdd(chunk)) < total;)
-        for (long k = first; k < std::min(first + chunk, total) && !stop; ++k) {
+      for (long first; !stop && (first = next_chunk.fetchAdd(chunk)) < total;) {
+        long done_here = 0;
+        for (long k = first; k < std::min(first + chunk, total) && !stop; ++k, ++done_here) {
           const std::string line = row(spec, todo[k], points[todo[k]]) + "\n";
           const std::lock_guard<std::mutex> lock(write_lock);
           journal.write(line);  // one write(2): in the kernel's hands from here, survives SIGKILL of this process
           ++completed;
-          const long all_ranks = finished.fetchAdd(1) + 1;
-          progress.update(static_cast<double>(all_ranks) / total, std::to_string(all_ranks) + "/" + std::to_string(total) + " points");
         }
+        // Once per chunk, not per point: each add is a round trip to rank 0's window, which cost
+        // more than a 50 us analysis point and made 2 ranks slower than one (issue 10 part 3).
+        const long all_ranks = finished.fetchAdd(done_here) + done_here;
+        const std::lock_guard<std::mutex> lock(write_lock);
+        progress.update(static_cast<double>(all_ranks) / total, std::to_string(all_ranks) + "/" + std::to_string(total) + " points");
+      }
     } catch (...) {
       stop = true;
       throw;
