@@ -200,16 +200,30 @@ void FrequencyResponseSisoChapterSevenMatrices(benchmark::State& state) {
 }
 BENCHMARK(FrequencyResponseSisoChapterSevenMatrices)->Unit(benchmark::kMillisecond);
 
-// --- 12x12 MIMO, 24 (and 48) states, 10^4 frequencies: freqresp (Hessenberg reduction included).
-void FrequencyResponseMimo12x12Hessenberg(benchmark::State& state) {
+// --- 12x12 MIMO, 24 (and 48) states, 10^4 frequencies: freqresp into one array, as Octave's
+// (modal form, or Hessenberg where it is not accurate; the decomposition included).
+void FrequencyResponseMimo12x12(benchmark::State& state) {
+  singleThreadedBlas();  // the modal path's products are OpenBLAS's zgemm
   octavePeer();
   const StateSpace sys = state.range(0) == 24 ? mimo24() : randomStableMimo(static_cast<int>(state.range(0)), 12, 3);
-  const double us = timedLoop(state, [&] { benchmark::DoNotOptimize(frequencyResponse(sys, grid())); });
+  const double us = timedLoop(state, [&] { benchmark::DoNotOptimize(frequencyResponseStacked(sys, grid())); });
   if (state.range(0) == 24) report(state, us, 60000.0, "mimo_freqresp", 0.0);
   else report(state, us, 0.0, nullptr, 0.0);
   state.SetItemsProcessed(state.iterations() * grid().size());
 }
-BENCHMARK(FrequencyResponseMimo12x12Hessenberg)->Arg(24)->Arg(48)->Unit(benchmark::kMillisecond);
+BENCHMARK(FrequencyResponseMimo12x12)->Arg(24)->Arg(48)->Unit(benchmark::kMillisecond);
+
+// The same responses by the per-point Hessenberg solve alone (the fallback of frequencyResponse).
+void FrequencyResponseMimo12x12HessenbergPerPoint(benchmark::State& state) {
+  const FrequencyResponseEvaluator eval(mimo24());
+  Eigen::MatrixXcd out;
+  const double us = timedLoop(state, [&] {
+    for (double w : grid()) eval.atPoint(Complex(0.0, w), out), benchmark::DoNotOptimize(out.data());
+  });
+  report(state, us, 0.0, nullptr, 0.0);
+  state.SetItemsProcessed(state.iterations() * grid().size());
+}
+BENCHMARK(FrequencyResponseMimo12x12HessenbergPerPoint)->Unit(benchmark::kMillisecond);
 
 void FrequencyResponseMimo12x12DenseLu(benchmark::State& state) {
   const StateSpace sys = randomStableMimo(static_cast<int>(state.range(0)), 12, 3);
@@ -249,14 +263,8 @@ BENCHMARK(SingularValuesOnly12x12EigenJacobi)->Unit(benchmark::kMillisecond);
 void Sigma12x12FullPipeline(benchmark::State& state) {
   singleThreadedBlas();
   octavePeer();
-  Eigen::MatrixXcd response;
-  const double us = timedLoop(state, [&] {
-    const FrequencyResponseEvaluator fresh(mimo24());  // the reduction is part of the cost, as in sigma
-    for (double w : grid()) {
-      fresh.atPoint(Complex(0.0, w), response);
-      benchmark::DoNotOptimize(singularValues(response));
-    }
-  });
+  // The decomposition of A is part of the cost, as in Octave's sigma.
+  const double us = timedLoop(state, [&] { benchmark::DoNotOptimize(sigma(mimo24(), grid())); });
   report(state, us, 150000.0, "mimo_sigma", 0.0);
   state.SetItemsProcessed(state.iterations() * grid().size());
 }

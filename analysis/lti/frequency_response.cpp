@@ -4,12 +4,16 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include <algorithm>
+#include <limits>
+#include <optional>
 
 #include <Eigen/Eigenvalues>
 
 #ifdef VMC_HAVE_LAPACKE
+#include <cblas.h>
 #include <lapacke.h>
 #endif
 
@@ -82,10 +86,107 @@ Eigen::MatrixXcd FrequencyResponseEvaluator::atPoint(Complex s) const {
 
 Eigen::MatrixXcd FrequencyResponseEvaluator::at(double w) const { return atPoint(Complex(0.0, w)); }
 
-std::vector<Eigen::MatrixXcd> frequencyResponse(const StateSpace& sys, const std::vector<double>& w) {
+namespace {
+
+/// The modal (partial-fraction) form G(s) = D + sum_i r_i / (s - lambda_i), r_i = (C v_i)(V^-1 B)_i,
+/// from A = V diag(lambda) V^-1; residues stored one column per pole, each the p x m r_i stacked.
+struct ModalForm {
+  Eigen::VectorXcd poles;
+  Eigen::MatrixXcd residues;         ///< (outputs * inputs) x states
+  Eigen::VectorXd residue_norms;     ///< ||r_i||_F, for the round-off bound
+  double eigenvector_condition = 0;  ///< 1-norm condition estimate of V
+};
+
+/// Eigenvectors this well conditioned at most: beyond, the modal form loses too many digits to be
+/// worth trying (every point would fall back to the Hessenberg solve).
+constexpr double kMaxEigenvectorCondition = 1e8;
+
+std::optional<ModalForm> modalForm(const StateSpace& sys) {
+  const Eigen::EigenSolver<Eigen::MatrixXd> eig(sys.A, true);
+  if (eig.info() != Eigen::Success) return std::nullopt;
+  const Eigen::MatrixXcd v = eig.eigenvectors();
+  const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(v);
+  const double rcond = lu.rcond();
+  if (!(rcond * kMaxEigenvectorCondition > 1.0)) return std::nullopt;  // also NaN: a defective A
+  const Eigen::MatrixXcd b_modal = lu.solve(sys.B.cast<Complex>()), c_modal = sys.C.cast<Complex>() * v;
+  const Eigen::Index p = sys.C.rows(), m = sys.B.cols(), n = sys.A.rows();
+  ModalForm f{eig.eigenvalues(), Eigen::MatrixXcd(p * m, n), Eigen::VectorXd(n), 1.0 / rcond};
+  for (Eigen::Index i = 0; i < n; ++i) {
+    Eigen::Map<Eigen::MatrixXcd>(f.residues.col(i).data(), p, m).noalias() = c_modal.col(i) * b_modal.row(i);
+    f.residue_norms(i) = f.residues.col(i).norm();
+  }
+  return f;
+}
+
+/// out (count columns) = a * b.leftCols(count): OpenBLAS's zgemm where it is linked (its kernels
+/// use the machine's vector units; Eigen's complex product, built for generic x86-64, measured
+/// about twice slower here), Eigen otherwise.
+template <class Out>
+void multiply(const Eigen::MatrixXcd& a, const Eigen::MatrixXcd& b, Eigen::Index count, Out& out) {
+#ifdef VMC_HAVE_LAPACKE
+  const Complex one(1.0), zero(0.0);
+  cblas_zgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, static_cast<blasint>(a.rows()), static_cast<blasint>(count),
+              static_cast<blasint>(a.cols()), &one, a.data(), static_cast<blasint>(a.outerStride()), b.data(),
+              static_cast<blasint>(b.outerStride()), &zero, out.data(), static_cast<blasint>(out.outerStride()));
+#else
+  out.noalias() = a * b.leftCols(count);
+#endif
+}
+
+}  // namespace
+
+Eigen::MatrixXcd frequencyResponseStacked(const StateSpace& sys, const std::vector<double>& w) {
+  const Eigen::Index p = sys.C.rows(), m = sys.B.cols(), n = sys.A.rows(), points = static_cast<Eigen::Index>(w.size());
   const FrequencyResponseEvaluator eval(sys);
+  Eigen::MatrixXcd out(p * m, points), g;
+  const auto hessenbergInto = [&](Eigen::Index k) {
+    eval.atPoint(Complex(0.0, w[k]), g);
+    out.col(k) = Eigen::Map<const Eigen::VectorXcd>(g.data(), p * m);
+  };
+  const std::optional<ModalForm> modal = n > 0 ? modalForm(sys) : std::nullopt;
+  if (!modal) {
+    for (Eigen::Index k = 0; k < points; ++k) hessenbergInto(k);
+    return out;
+  }
+  // The whole grid as matrix products, a block of frequencies at a time: G(jw_k) stacked is
+  // residues * W with W(i, k) = 1 / (jw_k - lambda_i) (one complex GEMM, no per-point solve). Its
+  // round-off is of order eps cond(V) sum_i ||r_i|| / |jw_k - lambda_i| (the terms' sizes, which
+  // may cancel), evaluated at every point by one more product: a point where 4 times that exceeds
+  // 1e-10 of its ||G||_F (cancellation, ill-conditioned eigenvectors) is recomputed by the
+  // Hessenberg solve, so every response agrees with the backward-stable route to about 1e-10
+  // relative (tests/lti/frequency_response_test.cpp compares them).
+  const Eigen::Index block = 128;
+  const Eigen::VectorXcd d = Eigen::Map<const Eigen::VectorXd>(sys.D.data(), p * m).cast<Complex>();
+  const double eps_bound = 4.0 * std::numeric_limits<double>::epsilon() * modal->eigenvector_condition;
+  Eigen::MatrixXcd weights(n, block);
+  Eigen::MatrixXd weight_sizes(n, block);
+  Eigen::RowVectorXd bounds(block);
+  for (Eigen::Index first = 0; first < points; first += block) {
+    const Eigen::Index count = std::min(block, points - first);
+    for (Eigen::Index k = 0; k < count; ++k)
+      for (Eigen::Index i = 0; i < n; ++i) {
+        // 1 / z = conj(z) / |z|^2 for z = jw - lambda: no scaled complex division, no hypot.
+        const double re = -modal->poles(i).real(), im = w[first + k] - modal->poles(i).imag();
+        const double size2 = re * re + im * im;
+        weights(i, k) = Complex(re / size2, -im / size2);
+        weight_sizes(i, k) = 1.0 / std::sqrt(size2);
+      }
+    Eigen::Map<Eigen::MatrixXcd, 0, Eigen::OuterStride<>> target(out.col(first).data(), p * m, count, Eigen::OuterStride<>(p * m));
+    multiply(modal->residues, weights, count, target);
+    bounds.head(count).noalias() = eps_bound * modal->residue_norms.transpose() * weight_sizes.leftCols(count);
+    for (Eigen::Index k = 0; k < count; ++k) {
+      out.col(first + k) += d;
+      if (!(bounds(k) <= 1e-10 * out.col(first + k).norm())) hessenbergInto(first + k);
+    }
+  }
+  return out;
+}
+
+std::vector<Eigen::MatrixXcd> frequencyResponse(const StateSpace& sys, const std::vector<double>& w) {
+  const Eigen::MatrixXcd stacked = frequencyResponseStacked(sys, w);
   std::vector<Eigen::MatrixXcd> out(w.size());
-  for (size_t i = 0; i < w.size(); ++i) eval.atPoint(Complex(0.0, w[i]), out[i]);
+  for (size_t k = 0; k < w.size(); ++k)
+    out[k] = Eigen::Map<const Eigen::MatrixXcd>(stacked.col(static_cast<Eigen::Index>(k)).data(), sys.C.rows(), sys.B.cols());
   return out;
 }
 
@@ -101,20 +202,47 @@ std::vector<Complex> frequencyResponse(const TransferFunction& tf, const std::ve
   return out;
 }
 
-Eigen::VectorXd singularValues(const Eigen::MatrixXcd& m) {
+Eigen::VectorXd singularValues(const Eigen::Ref<const Eigen::MatrixXcd>& m) {
   if (m.size() == 1) return Eigen::VectorXd::Constant(1, std::abs(m(0, 0)));
 #ifdef VMC_HAVE_LAPACKE
   // zgesdd without vectors (divide and conquer; values by the dqds algorithm): full relative
   // accuracy like the Jacobi SVD, measured several times faster (README, "Performance").
-  Eigen::MatrixXcd work = m;  // overwritten by LAPACK
-  Eigen::VectorXd values(std::min(m.rows(), m.cols()));
-  const lapack_int info =
-      LAPACKE_zgesdd(LAPACK_COL_MAJOR, 'N', static_cast<lapack_int>(m.rows()), static_cast<lapack_int>(m.cols()),
-                     reinterpret_cast<lapack_complex_double*>(work.data()), static_cast<lapack_int>(work.outerStride()),
-                     values.data(), nullptr, 1, nullptr, 1);
-  if (info == 0) return values;  // else (no convergence, never seen) fall through to Jacobi
+  // Through LAPACKE's _work entry with this thread's workspace, sized once per matrix shape: the
+  // plain LAPACKE_zgesdd queries and allocates its workspace at every call.
+  thread_local Eigen::MatrixXcd work;  // overwritten by LAPACK
+  thread_local std::vector<Complex> cwork;
+  thread_local std::vector<double> rwork;
+  thread_local std::vector<lapack_int> iwork;
+  thread_local Eigen::Index shape_rows = -1, shape_cols = -1;
+  work = m;
+  const lapack_int rows = static_cast<lapack_int>(m.rows()), cols = static_cast<lapack_int>(m.cols());
+  const lapack_int small = std::min(rows, cols);
+  Eigen::VectorXd values(small);
+  const auto call = [&](lapack_int lwork) {
+    return LAPACKE_zgesdd_work(LAPACK_COL_MAJOR, 'N', rows, cols, reinterpret_cast<lapack_complex_double*>(work.data()),
+                               static_cast<lapack_int>(work.outerStride()), values.data(), nullptr, 1, nullptr, 1,
+                               reinterpret_cast<lapack_complex_double*>(cwork.data()), lwork, rwork.data(), iwork.data());
+  };
+  if (shape_rows != m.rows() || shape_cols != m.cols()) {
+    rwork.assign(7 * static_cast<size_t>(small) + 16, 0.0);  // JOBZ = 'N' needs 7 min(m, n) at most
+    iwork.assign(8 * static_cast<size_t>(small), 0);
+    cwork.assign(1, Complex(0.0));
+    call(-1);  // workspace query
+    cwork.assign(static_cast<size_t>(std::max(1.0, cwork[0].real())), Complex(0.0));
+    shape_rows = m.rows(), shape_cols = m.cols();
+  }
+  if (call(static_cast<lapack_int>(cwork.size())) == 0) return values;  // else (no convergence, never seen) Jacobi
 #endif
   return Eigen::JacobiSVD<Eigen::MatrixXcd>(m).singularValues();
+}
+
+Eigen::MatrixXd sigma(const StateSpace& sys, const std::vector<double>& w) {
+  const Eigen::Index p = sys.C.rows(), m = sys.B.cols();
+  const Eigen::MatrixXcd stacked = frequencyResponseStacked(sys, w);
+  Eigen::MatrixXd out(std::min(p, m), stacked.cols());
+  for (Eigen::Index k = 0; k < stacked.cols(); ++k)
+    out.col(k) = singularValues(Eigen::Map<const Eigen::MatrixXcd>(stacked.col(k).data(), p, m));
+  return out;
 }
 
 double maxSingularValue(const Eigen::MatrixXcd& m) {

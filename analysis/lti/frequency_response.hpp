@@ -35,12 +35,21 @@ class FrequencyResponseEvaluator {
   Eigen::MatrixXcd d_;
 };
 
-/// Responses at every grid frequency.
+/// Responses at every grid frequency, stacked as Octave's freqresp array: column k holds G(j w_k)
+/// (outputs x inputs, column-major). Where A's eigenvectors are well conditioned, through the modal
+/// form (the grid as complex matrix products), each point checked against a round-off bound and
+/// recomputed by the Hessenberg solve where the bound is not far below ||G||; otherwise every point
+/// by the Hessenberg solve.
+Eigen::MatrixXcd frequencyResponseStacked(const StateSpace& sys, const std::vector<double>& w_rad_s);
+/// The same, one matrix per frequency.
 std::vector<Eigen::MatrixXcd> frequencyResponse(const StateSpace& sys, const std::vector<double>& w_rad_s);
 std::vector<Complex> frequencyResponse(const TransferFunction& tf, const std::vector<double>& w_rad_s);
 
 /// Singular values, largest first.
-Eigen::VectorXd singularValues(const Eigen::MatrixXcd& m);
+Eigen::VectorXd singularValues(const Eigen::Ref<const Eigen::MatrixXcd>& m);
+/// All singular values of the response at every grid frequency, largest first (python-control's
+/// and Octave's `sigma`): column k for w_k.
+Eigen::MatrixXd sigma(const StateSpace& sys, const std::vector<double>& w_rad_s);
 /// Via the Hermitian eigenvalues of M^H M: accurate for the largest value, ~10x faster than an SVD.
 double maxSingularValue(const Eigen::MatrixXcd& m);
 double minSingularValue(const Eigen::MatrixXcd& m);

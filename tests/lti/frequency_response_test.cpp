@@ -88,6 +88,53 @@ TEST(FrequencyResponse, GridFunctionMatchesEvaluator) {
     EXPECT_LT(relativeError(response[i], sys.evaluate(Complex(0.0, w[i]))), 1e-10) << "w = " << w[i];
 }
 
+// The grid function takes the modal form where A's eigenvectors are well conditioned and checks
+// each point against a round-off bound: it must agree with the per-point Hessenberg solve to
+// 1e-10 relative everywhere, including D = 0 at high frequency, where the residue terms ~ 1/w
+// cancel down to ~ 1/w^2 (the case the bound exists for), and on a defective A (a Jordan block:
+// no eigenvector basis, the Hessenberg route throughout).
+void expectGridMatchesEvaluator(const StateSpace& sys, const std::vector<double>& w) {
+  const FrequencyResponseEvaluator eval(sys);
+  const MatrixXcd stacked = frequencyResponseStacked(sys, w);
+  ASSERT_EQ(stacked.rows(), sys.C.rows() * sys.B.cols());
+  ASSERT_EQ(stacked.cols(), static_cast<Eigen::Index>(w.size()));
+  const Eigen::MatrixXd sv = sigma(sys, w);
+  for (size_t k = 0; k < w.size(); ++k) {
+    const MatrixXcd expected = eval.at(w[k]);
+    const MatrixXcd got = Eigen::Map<const MatrixXcd>(stacked.col(k).data(), sys.C.rows(), sys.B.cols());
+    EXPECT_LT((got - expected).norm(), 1e-10 * expected.norm()) << "w = " << w[k];
+    EXPECT_LT((sv.col(k) - singularValues(expected)).norm(), 1e-10 * expected.norm()) << "w = " << w[k];
+  }
+}
+
+TEST(FrequencyResponse, ModalGridMatchesHessenbergSolve) {
+  std::mt19937 rng(777);
+  StateSpace sys = randomStableSystem(rng, 24, 12, 12);
+  const std::vector<double> w = logspace(1e-3, 1e6, 400);
+  expectGridMatchesEvaluator(sys, w);
+  sys.D.setZero();  // strictly proper: G ~ CB / w at high w, and with CB = 0 below, ~ 1 / w^2
+  expectGridMatchesEvaluator(sys, w);
+  StateSpace chain;  // two integrator-like lags in series: C B = 0
+  chain.A = (MatrixXd(2, 2) << -1.0, 0.0, 1.0, -2.0).finished();
+  chain.B = (MatrixXd(2, 1) << 1.0, 0.0).finished();
+  chain.C = (MatrixXd(1, 2) << 0.0, 1.0).finished();
+  chain.D = MatrixXd::Zero(1, 1);
+  expectGridMatchesEvaluator(chain, w);
+}
+
+TEST(FrequencyResponse, ModalGridFallsBackOnDefectiveMatrix) {
+  StateSpace jordan;  // a triple pole at -1 with one eigenvector: 1 / (s + 1)^3 from input 1 to output 3
+  jordan.A = (MatrixXd(3, 3) << -1.0, 0.0, 0.0, 1.0, -1.0, 0.0, 0.0, 1.0, -1.0).finished();
+  jordan.B = (MatrixXd(3, 1) << 1.0, 0.0, 0.0).finished();
+  jordan.C = (MatrixXd(1, 3) << 0.0, 0.0, 1.0).finished();
+  jordan.D = MatrixXd::Zero(1, 1);
+  const std::vector<double> w = logspace(1e-2, 1e3, 50);
+  expectGridMatchesEvaluator(jordan, w);
+  const MatrixXcd stacked = frequencyResponseStacked(jordan, w);
+  for (size_t k = 0; k < w.size(); ++k)
+    EXPECT_LT(relativeError(stacked(0, k), 1.0 / std::pow(Complex(1.0, w[k]), 3)), 1e-12) << "w = " << w[k];
+}
+
 TEST(FrequencyResponse, LightlyDampedResonances) {
   // Three modes w_i^2 / (s^2 + 2 zeta w_i s + w_i^2) at w_i = 1, 10, 100 with zeta = 1e-3, summed,
   // each in real modal form [sigma wd; -wd sigma] (sigma = -zeta w, wd = w sqrt(1 - zeta^2)),
