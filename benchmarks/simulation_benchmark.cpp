@@ -224,22 +224,25 @@ namespace {
 
 // Issue 10 part 3: sweeps and tuning build a scenario per point. Loading the MJCF from XML each
 // time against sharing the one immutable model (RobotModel::shared) and making a fresh mjData.
-void BM_ModelLoadFromXml(benchmark::State& state) {
-  for (auto _ : state) benchmark::DoNotOptimize(vmc::RobotModel::load("spring_turkey"));
+void BM_ModelLoadFromXml(benchmark::State& state, const char* model) {
+  for (auto _ : state) benchmark::DoNotOptimize(vmc::RobotModel::load(model));
 }
-void BM_ModelSharedWithFreshData(benchmark::State& state) {
+void BM_ModelSharedWithFreshData(benchmark::State& state, const char* model) {
   for (auto _ : state) {
-    vmc::RobotData data(vmc::RobotModel::shared("spring_turkey"));
+    vmc::RobotData data(vmc::RobotModel::shared(model));
     benchmark::DoNotOptimize(data.mj());
   }
 }
-void BM_ScenarioBuildPerSweepPoint(benchmark::State& state) {
-  const vmc::Scenario& scenario = vmc::findScenario("stupid-walking");
+void BM_ScenarioBuildPerSweepPoint(benchmark::State& state, const char* scenario_name) {
+  const vmc::Scenario& scenario = vmc::findScenario(scenario_name);
   for (auto _ : state) benchmark::DoNotOptimize(scenario.build(scenario.parameters()).controller.get());
 }
-BENCHMARK(BM_ModelLoadFromXml)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ModelSharedWithFreshData)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ScenarioBuildPerSweepPoint)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ModelLoadFromXml, spring_turkey, "spring_turkey")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ModelLoadFromXml, zhang_quadruped, "zhang_quadruped")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ModelSharedWithFreshData, spring_turkey, "spring_turkey")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ModelSharedWithFreshData, zhang_quadruped, "zhang_quadruped")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ScenarioBuildPerSweepPoint, stupid_walking, "stupid-walking")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ScenarioBuildPerSweepPoint, trot_omni, "trot-omni")->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
@@ -249,11 +252,12 @@ namespace {
 // one machine state: the default engine (CVODE, our contact, 1 kHz sampled controller) and MuJoCo's
 // own Euler stepping at 1 ms with its contacts, the same MJCF model and the same controller. The
 // first 10 s with 2.5 s segments: in place, forward, left, yaw.
-// Counters: wall time per simulated second of each engine, their ratio, and real-time factors.
+// Counters: wall time per simulated second of each engine, their ratio, and real-time factors, by
+// wall time and by this thread's CPU time (`*_cpu_*`).
 // Run: build/benchmarks/vmc_benchmarks --benchmark_filter=TrotOmni
 void BM_TrotOmniCvodeAgainstMujoco(benchmark::State& state) {
   const double t_end_s = 10.0;
-  double wall[2] = {0.0, 0.0}, steps[2] = {0.0, 0.0};
+  double wall[2] = {0.0, 0.0}, cpu[2] = {0.0, 0.0}, steps[2] = {0.0, 0.0};
   const vmc::SimulationEngine engines[2] = {vmc::SimulationEngine::kCvode, vmc::SimulationEngine::kMujoco};
   for (auto _ : state) {
     for (int e = 0; e < 2; ++e) {
@@ -261,7 +265,9 @@ void BM_TrotOmniCvodeAgainstMujoco(benchmark::State& state) {
       o.t_end_s = t_end_s;
       o.engine = engines[e];
       o.overrides = {{"segment_duration", 2.5}, {"settle", 1.0}};
+      const double cpu_start = threadCpuSeconds();
       const vmc::ScenarioRun run = vmc::runScenario(vmc::findScenario("trot-omni"), o);
+      cpu[e] += threadCpuSeconds() - cpu_start;
       if (!run.sim.complete || !run.sim.stop_reason.empty())
         state.SkipWithError((run.sim.failure + run.sim.stop_reason).c_str());
       wall[e] += run.sim.wall_s;
@@ -275,6 +281,10 @@ void BM_TrotOmniCvodeAgainstMujoco(benchmark::State& state) {
   state.counters["cvode_real_time_factor"] = sim / wall[0];
   state.counters["mujoco_real_time_factor"] = sim / wall[1];
   state.counters["cvode_steps_per_sim_s"] = steps[0] / sim;
+  // The same from this thread's CPU time, which the machine's other load barely moves.
+  state.counters["cvode_cpu_real_time_factor"] = sim / cpu[0];
+  state.counters["mujoco_cpu_real_time_factor"] = sim / cpu[1];
+  state.counters["cvode_over_mujoco_cpu"] = cpu[0] / cpu[1];
 }
 
 BENCHMARK(BM_TrotOmniCvodeAgainstMujoco)->Unit(benchmark::kSecond)->Iterations(1);

@@ -10,10 +10,12 @@
 # measured, never asserted (the tests stay fast and load-independent).
 #
 # Parallel efficiency: T(1 rank) / (2 T(2 ranks)), wall time of whole `vmc sweep` runs (MPI start-up
-# and the final merge included), best of interleaved rounds. On a shared machine wall time depends on
-# what else runs (Linux's autogroup gives a session one share however many ranks it starts), so the
-# table also gives the CPU-time estimate T_cpu(1 rank) / (2 max over ranks of T_cpu(rank)), which is
-# what an unloaded machine would show, since a waiting MPI rank busy-polls (its wait is CPU time).
+# and the final merge included), best of interleaved rounds. Every rank, and the one-rank run, runs
+# in a session of its own (setsid): Linux's autogroup scheduler gives each session one share of a
+# loaded machine however many processes it has, so without it two ranks could never be faster than
+# one while other work runs. Wall time still moves with the machine's load, so the table also gives
+# the CPU-time estimate T_cpu(1 rank) / (2 max over ranks of T_cpu(rank)), what an unloaded machine
+# would show (a waiting MPI rank busy-polls: its wait is CPU time too).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${BUILD:-build}
@@ -46,9 +48,9 @@ time_sweep() {
   local start end
   start=$(date +%s.%N)
   if [ "$ranks" = 1 ]; then
-    /usr/bin/time -f "%U %S" -o "$t.0" "$vmc" sweep "$spec" -j 1 --out "$csv" > /dev/null 2>&1
+    setsid -w /usr/bin/time -f "%U %S" -o "$t.0" "$vmc" sweep "$spec" -j 1 --out "$csv" > /dev/null 2>&1
   else
-    mpirun -np "$ranks" sh -c '/usr/bin/time -f "%U %S" -o "$0.$OMPI_COMM_WORLD_RANK" "$@"' "$t" \
+    mpirun -np "$ranks" setsid -w sh -c '/usr/bin/time -f "%U %S" -o "$0.$OMPI_COMM_WORLD_RANK" "$@"' "$t" \
       "$vmc" sweep "$spec" -j 1 --out "$csv" > /dev/null 2>&1
   fi
   end=$(date +%s.%N)
@@ -90,8 +92,8 @@ for cfg in "dirk-esdirk43/rtol=1e-06,atol=1e-08" "cvode-bdf/rtol=0.0001,atol=1e-
   row "Stupid Walking, $cfg, error $(fmt "$(js simulation "$n" error_m)") m" "$(fmt "$(js simulation "$n" 'cpu_per_sim_s * 1000')")" "$(fmt "$mj_ms")" "$(fmt "$(js simulation "$n" ratio_vs_mujoco)")" "" ""
 done
 trot=BM_TrotOmniCvodeAgainstMujoco/iterations:1
-trot_rt=$(js simulation "$trot" cvode_real_time_factor)
-row "trot-omni (18 DOF), × real time, default engine, first 10 s" "$(fmt "$trot_rt")" "$(fmt "$(js simulation "$trot" mujoco_real_time_factor)")" "$(fmt "$(js simulation "$trot" cvode_over_mujoco)")" "≥ 10" "$(met "$trot_rt" '>=' 10)"
+trot_rt=$(js simulation "$trot" cvode_cpu_real_time_factor)
+row "trot-omni (18 DOF), × real time (CPU), default engine, first 10 s; peer: MuJoCo 1 ms" "$(fmt "$trot_rt")" "$(fmt "$(js simulation "$trot" mujoco_cpu_real_time_factor)")" "$(fmt "$(js simulation "$trot" cvode_over_mujoco_cpu)") × MuJoCo" "≥ 10" "$(met "$trot_rt" '>=' 10)"
 for cfg in "dirk-esdirk43/rtol=1e-06,atol=1e-08" "dirk-esdirk43/rtol=0.001,atol=1e-05"; do
   n="WorkPrecision/trot-omni/$cfg/iterations:1"
   row "trot-omni, first 1 s, $cfg, error $(fmt "$(js simulation "$n" error_m)") m, × real time" "$(fmt "$(js simulation "$n" faster_than_real_time)")" "" "$(fmt "$(js simulation "$n" ratio_vs_mujoco)") × MuJoCo" "≥ 10" "$(met "$(js simulation "$n" faster_than_real_time)" '>=' 10)"
@@ -124,7 +126,7 @@ for sweep in mpi-analysis unequal-cost; do
       "$(fmt "$(awk -v e="$eff_wall" 'BEGIN {print 100 * e}')") % ($(fmt "$(awk -v e="$eff_cpu" 'BEGIN {print 100 * e}')") %)" "" "" "≥ 85 %" \
       "$(met "$eff_wall" '>=' 0.85) ($(met "$eff_cpu" '>=' 0.85))"
   else
-    row "sweep of 40 knee-bend runs of 0.25–10 s (cost ×40), 2 ranks: time / ideal (T₁/2), wall (CPU-time estimate)" \
+    row "sweep of 40 knee-bend runs of 0.1–4 s simulated (cost ×40), 2 ranks: time / ideal (T₁/2), wall (CPU-time estimate)" \
       "$(fmt "$(awk -v e="$eff_wall" 'BEGIN {print 1 / e}')") ($(fmt "$(awk -v e="$eff_cpu" 'BEGIN {print 1 / e}')"))" "" "" "≤ 1.2" \
       "$(met "$(awk -v e="$eff_wall" 'BEGIN {print 1 / e}')" '<=' 1.2) ($(met "$(awk -v e="$eff_cpu" 'BEGIN {print 1 / e}')" '<=' 1.2))"
   fi

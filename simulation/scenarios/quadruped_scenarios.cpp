@@ -43,7 +43,7 @@ ScenarioParameters robotParameters() {
 
 RobotSetup quadrupedRobot(const ScenarioParameters& p) {
   RobotSetup r;
-  r.model = RobotModel::load("zhang_quadruped");
+  r.model = RobotModel::shared("zhang_quadruped");  // loaded once per process: sweeps and tuning build a scenario per point
   r.contact_sites = quadrupedFootSites();
   r.attitude_joint = "root";
   r.contact.stiffness_n_per_m = param(p, "ground_stiffness");
