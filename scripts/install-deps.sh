@@ -18,6 +18,7 @@ packages=(
   chromium                      # vmc report --pdf, and the test that opens the HTML report headless
   liblapacke-dev libopenblas-dev  # zgesdd for singular values, faster than Eigen's JacobiSVD (README)
   libboost-dev                  # Boost.Multiprecision: 50-digit references in the analysis tests
+  jq                            # scripts/bench-table.sh reads the benchmarks' JSON
 )
 
 missing=()
