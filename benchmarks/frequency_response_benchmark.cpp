@@ -158,15 +158,20 @@ void FrequencyResponseSisoClosedLoopActual(benchmark::State& state) {
 }
 BENCHMARK(FrequencyResponseSisoClosedLoopActual)->Unit(benchmark::kMicrosecond);
 
-// The same CL' through its 4-state realisation (Hessenberg), for comparison.
-void FrequencyResponseSisoStateSpaceHessenberg(benchmark::State& state) {
-  const FrequencyResponseEvaluator eval(actualClosedLoopSystem(chapter8Problem({})));
+/// The grid one frequency at a time by the Hessenberg solve (FrequencyResponseEvaluator).
+void hessenbergPerPoint(benchmark::State& state, const StateSpace& sys) {
+  const FrequencyResponseEvaluator eval(sys);
   Eigen::MatrixXcd out;
   const double us = timedLoop(state, [&] {
     for (double w : grid()) eval.atPoint(Complex(0.0, w), out), benchmark::DoNotOptimize(out.data());
   });
   report(state, us, 0.0, nullptr, 0.0);
   state.SetItemsProcessed(state.iterations() * grid().size());
+}
+
+// The same CL' through its 4-state realisation (Hessenberg), for comparison.
+void FrequencyResponseSisoStateSpaceHessenberg(benchmark::State& state) {
+  hessenbergPerPoint(state, actualClosedLoopSystem(chapter8Problem({})));
 }
 BENCHMARK(FrequencyResponseSisoStateSpaceHessenberg)->Unit(benchmark::kMicrosecond);
 
@@ -214,15 +219,7 @@ void FrequencyResponseMimo12x12(benchmark::State& state) {
 BENCHMARK(FrequencyResponseMimo12x12)->Arg(24)->Arg(48)->Unit(benchmark::kMillisecond);
 
 // The same responses by the per-point Hessenberg solve alone (the fallback of frequencyResponse).
-void FrequencyResponseMimo12x12HessenbergPerPoint(benchmark::State& state) {
-  const FrequencyResponseEvaluator eval(mimo24());
-  Eigen::MatrixXcd out;
-  const double us = timedLoop(state, [&] {
-    for (double w : grid()) eval.atPoint(Complex(0.0, w), out), benchmark::DoNotOptimize(out.data());
-  });
-  report(state, us, 0.0, nullptr, 0.0);
-  state.SetItemsProcessed(state.iterations() * grid().size());
-}
+void FrequencyResponseMimo12x12HessenbergPerPoint(benchmark::State& state) { hessenbergPerPoint(state, mimo24()); }
 BENCHMARK(FrequencyResponseMimo12x12HessenbergPerPoint)->Unit(benchmark::kMillisecond);
 
 void FrequencyResponseMimo12x12DenseLu(benchmark::State& state) {
