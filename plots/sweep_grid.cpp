@@ -55,29 +55,43 @@ SweepGrid readSweepGrid(const SweepSpec& spec, const std::string& csv_path) {
   std::vector<size_t> further, outputs;
   for (size_t d = 2; d < spec.parameters.size(); ++d) further.push_back(column(spec.parameters[d].name));
   for (const std::string& o : spec.outputs) outputs.push_back(column(o));
-  std::vector<std::vector<std::string>> rows;
-  while (std::getline(csv, line))
-    if (!line.empty()) rows.push_back(splitCsvLine(line));
-  for (const auto& r : rows)
+  // One pass, keeping only the first slice of the further parameters (the values the first row
+  // has) and of each row only its numbers: the summary of every `vmc sweep` reads its whole CSV
+  // here, and holding every row's fields (and copying the slice's) made this about a tenth of a
+  // 160 000-point analysis sweep, a serial tail on rank 0 while other ranks wait.
+  struct Row {
+    double x, y;
+    std::vector<double> outputs;
+    std::string error;
+  };
+  std::vector<Row> slice;
+  std::vector<std::string> first_further;
+  while (std::getline(csv, line)) {
+    if (line.empty()) continue;
+    const std::vector<std::string> r = splitCsvLine(line);
     if (r.size() < header.size()) throw std::runtime_error(csv_path + ": a row has fewer fields than the header");
-  // The first slice of the further parameters: the values the first row has.
-  std::vector<std::vector<std::string>> slice;
-  for (const auto& r : rows) {
+    if (first_further.empty() && slice.empty())
+      for (size_t c : further) first_further.push_back(r[c]);
     bool first = true;
-    for (size_t c : further) first = first && r[c] == rows.front()[c];
-    if (first) slice.push_back(r);
+    for (size_t k = 0; k < further.size(); ++k) first = first && r[further[k]] == first_further[k];
+    if (!first) continue;
+    Row row{number(r[cx]), number(r[cy]), {}, r[ce]};
+    row.outputs.reserve(outputs.size());
+    for (size_t c : outputs) row.outputs.push_back(number(r[c]));
+    slice.push_back(std::move(row));
   }
-  for (const auto& r : slice) g.x_values.push_back(number(r[cx])), g.y_values.push_back(number(r[cy]));
+  for (const Row& r : slice) g.x_values.push_back(r.x), g.y_values.push_back(r.y);
   for (std::vector<double>* v : {&g.x_values, &g.y_values}) {
     std::sort(v->begin(), v->end());
     v->erase(std::unique(v->begin(), v->end()), v->end());
   }
-  for (const auto& r : slice) {
+  g.points.reserve(slice.size());
+  for (Row& r : slice) {
     SweepGridPoint p;
-    p.ix = indexOf(g.x_values, number(r[cx])), p.iy = indexOf(g.y_values, number(r[cy]));
-    for (size_t c : outputs) p.outputs.push_back(number(r[c]));
-    p.error = r[ce];
-    g.points.push_back(p);
+    p.ix = indexOf(g.x_values, r.x), p.iy = indexOf(g.y_values, r.y);
+    p.outputs = std::move(r.outputs);
+    p.error = std::move(r.error);
+    g.points.push_back(std::move(p));
   }
   return g;
 }
