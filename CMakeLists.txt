@@ -134,6 +134,10 @@ target_link_libraries(vmc_simulation PUBLIC vmc_virtual_models ${MUJOCO_LIBRARY}
 # MJCF robot models: found next to the sources, or where VMC_MODELS_DIR points at run time.
 target_compile_definitions(vmc_simulation PUBLIC VMC_DEFAULT_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models/robots")
 
+# Controller files (`vmc sim --model --controller`): TOML into the simulation's plain structs.
+add_library(vmc_controller_config config/controller_config.cpp)
+target_link_libraries(vmc_controller_config PUBLIC vmc_config vmc_simulation)
+
 # Plots (gnuplot-iostream) and reports (tables, JSON, CSV).
 file(GLOB VMC_OUTPUT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plots/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/reports/*.cpp)
 add_library(vmc_output ${VMC_OUTPUT_SOURCES})
@@ -145,7 +149,7 @@ file(GLOB VMC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cp
 list(REMOVE_ITEM VMC_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
 add_library(vmc_cli_lib ${VMC_CLI_SOURCES})
 target_include_directories(vmc_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(vmc_cli_lib PUBLIC vmc_output CLI11::CLI11 tomlplusplus::tomlplusplus)
+target_link_libraries(vmc_cli_lib PUBLIC vmc_output vmc_controller_config CLI11::CLI11 tomlplusplus::tomlplusplus)
 add_executable(vmc cli/main.cpp)
 target_link_libraries(vmc PRIVATE vmc_cli_lib)
 

@@ -1,6 +1,7 @@
 #include "cli/sim_command.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -9,12 +10,14 @@
 
 #include "cli/report_command.hpp"
 #include "io/checked_write.hpp"
+#include "config/controller_config.hpp"
 #include "config/toml_reader.hpp"
 #include "models/parameter_error.hpp"
 #include "reports/json_numbers.hpp"
 #include "reports/progress_bar.hpp"
 #include "reports/run_metadata.hpp"
 #include "reports/simulation_report.hpp"
+#include "simulation/scenarios/described_scenario.hpp"
 
 namespace vmc::cli {
 
@@ -79,7 +82,10 @@ SimCommand::SimCommand(CLI::App& parent) {
       "contact, actuator states, 1 kHz sampled controller) and judge it by its criteria. Exit status: 0 every criterion "
       "passed, 1 a criterion failed, 3 the integrator failed (the trace so far is kept, marked INCOMPLETE), "
       "2 bad input.\n" + scenarioList());
-  app_->add_option("scenario", scenario_, "scenario name (see --list)");
+  app_->add_option("scenario", scenario_, "scenario name (see --list); or your own robot with --model and --controller");
+  app_->add_option("--model", model_, "your robot: an MJCF file (with --controller; README \"Your own robot in simulation\")");
+  app_->add_option("--controller", controller_file_, "your virtual model controller: a TOML file of components, actuators, sensors, "
+                                                     "states and criteria (with --model; see examples/)");
   app_->add_flag("--list", list_, "list the scenarios and their parameters (with units and defaults)");
   app_->add_option("--out", out_dir_, "write trace.csv, the figures (PNG, SVG, .gp), summary.json to this folder");
   app_->add_flag("--json", json_, "print one JSON object");
@@ -118,6 +124,24 @@ SimCommand::SimCommand(CLI::App& parent) {
                                       "trot-omni's actuator bandwidth); sequential runs, each with a progress line");
 }
 
+std::unique_ptr<Scenario> SimCommand::describedScenario() const {
+  if (model_.empty()) throw ParameterError("--model", "is required with --controller (the robot's MJCF file)");
+  if (controller_file_.empty()) throw ParameterError("--controller", "is required with --model (the controller's TOML file)");
+  if (!scenario_.empty())
+    throw ParameterError("scenario '" + scenario_ + "'", "is given with --model and --controller: run a named scenario or your own robot, not both");
+  for (const auto& [flag, path] : {std::pair<std::string, std::string>{"--model", model_}, {"--controller", controller_file_}})
+    if (!std::filesystem::is_regular_file(path)) throw ParameterError(flag + " " + path, "no such file");
+  auto scenario = std::make_unique<DescribedScenario>(model_, readControllerFile(controller_file_), controller_file_);
+  try {
+    scenario->build({});  // every name and size checked now, before a folder is opened or a second simulated
+  } catch (const ParameterError& e) {
+    throw ParameterError(controller_file_, e.what());
+  } catch (const std::runtime_error& e) {  // MuJoCo's message for an MJCF that does not load
+    throw ParameterError("--model " + model_, e.what());
+  }
+  return scenario;
+}
+
 int SimCommand::run() {
   if (list_) {
     std::ostringstream text;
@@ -133,8 +157,11 @@ int SimCommand::run() {
     writeStdout(text.str());
     return 0;
   }
-  if (scenario_.empty()) throw ParameterError("scenario", "is required (one of the names in vmc sim --list)");
-  const Scenario& scenario = findScenario(scenario_);
+  std::unique_ptr<Scenario> described;
+  if (!model_.empty() || !controller_file_.empty()) described = describedScenario();
+  if (scenario_.empty() && !described) throw ParameterError("scenario", "is required (one of the names in vmc sim --list)");
+  const Scenario& scenario = described ? *described : findScenario(scenario_);
+  const std::string title = described ? scenario.name() : scenario_;
   // CLI11's PositiveNumber lets nan and inf through (0 means "not given": the scenario's own).
   if (t_end_ != 0.0) requireInRange("--t-end", t_end_, {0.0, 86400.0, true, false, false, "s"});
   ScenarioRunOptions options;
@@ -184,7 +211,7 @@ int SimCommand::run() {
     o.engine = engine;
     if (engine == SimulationEngine::kMujoco) o.integrator.clear();  // each engine takes its own options (--engine both)
     else o.mujoco_timestep_s = 0.0;
-    const ProgressBar bar(terminal, "vmc sim " + scenario_ + " (" + label + ")");
+    const ProgressBar bar(terminal, "vmc sim " + title + " (" + label + ")");
     o.progress = [bar](double done) { bar.update(done); };
     return runScenario(scenario, o);
   };
@@ -200,7 +227,7 @@ int SimCommand::run() {
   if (search) {
     ScenarioRunOptions o = options;
     o.engine = engine_ == "mujoco" ? SimulationEngine::kMujoco : SimulationEngine::kCvode;
-    std::cerr << "vmc sim " << scenario_ << " --search: " << search->parameter << " from " << search->passing << " (passes) toward "
+    std::cerr << "vmc sim " << title << " --search: " << search->parameter << " from " << search->passing << " (passes) toward "
               << search->failing << " (fails), to " << search->tolerance << "\n";
     const SearchResult found = runSearch(scenario, o, *search, [&](const SearchEvaluation& e) {
       std::cerr << "  " << search->parameter << " = " << e.value << ": " << (e.pass ? "PASS" : "FAIL  " + e.why) << "\n";

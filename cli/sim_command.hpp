@@ -1,11 +1,13 @@
 #pragma once
 // `vmc sim SCENARIO`: a full nonlinear simulation of a named experiment, judged by its criteria.
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "cli/command.hpp"
+#include "simulation/scenarios/scenario.hpp"
 
 namespace vmc::cli {
 
@@ -15,7 +17,9 @@ class SimCommand : public Command {
   int run() override;
 
  private:
-  std::string scenario_, out_dir_, report_, actuator_, engine_ = "cvode", control_, integrator_;
+  /// --model and --controller as a scenario, checked (exit 2 for a bad file) before any work.
+  std::unique_ptr<Scenario> describedScenario() const;
+  std::string scenario_, model_, controller_file_, out_dir_, report_, actuator_, engine_ = "cvode", control_, integrator_;
   std::vector<std::string> sets_, ground_steps_;
   double ground_slope_ = 0.0;
   double t_end_ = 0.0;

@@ -164,6 +164,52 @@ MatrixXd constraintMatrix(const ParallelProblem& problem) {
   return k;
 }
 
+DesignConstraints explicitDesignConstraints(const ParallelProblem& problem, const MatrixXd& D) {
+  const int n = problem.n, na = problem.unconstrainedCount(), s = static_cast<int>(D.rows());
+  if (D.cols() != problem.p() * n)
+    throw std::invalid_argument("design constraints: D needs " + std::to_string(problem.p() * n) + " columns");
+  // f = S f^a: the identity on each path's free components, 2.15 on its constrained ones.
+  MatrixXd S = MatrixXd::Zero(problem.p() * n, na);
+  int offset = 0;
+  for (int i = 0; i < problem.p(); ++i) {
+    const ParallelPath& path = problem.paths[i];
+    const std::vector<int> free = freeComponents(path, n);
+    const MatrixXd cfs = constrainedFromFree(path, n);
+    for (size_t j = 0; j < free.size(); ++j) S(i * n + free[j], offset + static_cast<int>(j)) = 1.0;
+    for (size_t k = 0; k < path.constrained_components.size(); ++k)
+      S.row(i * n + path.constrained_components[k]).segment(offset, free.size()) = cfs.row(static_cast<int>(k));
+    offset += static_cast<int>(free.size());
+  }
+  DesignConstraints design;
+  design.c = VectorXd::Zero(s);
+  if (s == 0) {
+    design.B = MatrixXd(0, na);
+    return design;
+  }
+  const MatrixXd da = D * S;  // D_a f^a = 0
+  const Eigen::FullPivLU<MatrixXd> lu(da);
+  if (lu.rank() < s) throw std::domain_error("design constraints: the equations are dependent once the natural constraints hold");
+  std::vector<bool> is_dependent(na, false);
+  for (int k = 0; k < s; ++k) {
+    design.dependent.push_back(lu.permutationQ().indices()(k));
+    is_dependent[design.dependent.back()] = true;
+  }
+  MatrixXd d_dep(s, s), d_indep(s, na - s);
+  for (int k = 0; k < s; ++k) d_dep.col(k) = da.col(design.dependent[k]);
+  for (int j = 0, col = 0; j < na; ++j)
+    if (!is_dependent[j]) d_indep.col(col++) = da.col(j);
+  // D_dep f_dep + D_indep f_indep = 0  =>  f_dep = -B f_indep with B = D_dep^-1 D_indep.
+  design.B = d_dep.partialPivLu().solve(d_indep);
+  return design;
+}
+
+VectorXd forcesFromUnconstrained(const ParallelProblem& problem, const VectorXd& fa) {
+  if (fa.size() != problem.unconstrainedCount())
+    throw std::invalid_argument("distribution: f^a has " + std::to_string(fa.size()) + " components, expected " +
+                                std::to_string(problem.unconstrainedCount()));
+  return assemble(problem, fa);
+}
+
 VectorXd distributeSquare(const ParallelProblem& problem, const VectorXd& F) {
   checkForce(problem, F);
   const MatrixXd k = constraintMatrix(problem);

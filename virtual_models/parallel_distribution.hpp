@@ -55,6 +55,17 @@ Eigen::VectorXd distributeSquare(const ParallelProblem& problem, const Eigen::Ve
 Eigen::VectorXd distributePartitioned(const ParallelProblem& problem, const Eigen::VectorXd& F);
 Eigen::VectorXd distributePseudoInverse(const ParallelProblem& problem, const Eigen::VectorXd& F);
 
+/// Design constraints given implicitly, D f = 0 over the stacked forces f = [f_1; ...; f_p] (e.g.
+/// equal joint torques, tau_a - tau_b = 0), in the explicit form of 2.17 / 2.20 that the solvers
+/// take: f is replaced by f^a through the natural constraints (f^{ib} = -(N^b)^-1 N^a f^{ia}, 2.15)
+/// and the dependent components are chosen by full pivoting. `problem`'s own design is ignored.
+/// Throws std::domain_error when D's rows are dependent on the constraint manifold.
+DesignConstraints explicitDesignConstraints(const ParallelProblem& problem, const Eigen::MatrixXd& D);
+
+/// The stacked forces f from the unconstrained components f^a (2.15 path by path): for one path
+/// with natural constraints, the force whose free components the caller sets.
+Eigen::VectorXd forcesFromUnconstrained(const ParallelProblem& problem, const Eigen::VectorXd& fa);
+
 /// The square matrix K of eq 2.12 (rows: the n sums, the natural constraints path by path, the
 /// design constraints); exposed for reports and tests.
 Eigen::MatrixXd constraintMatrix(const ParallelProblem& problem);

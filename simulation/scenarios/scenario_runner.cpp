@@ -41,9 +41,12 @@ void requireGroundWithinReach(const GroundProfile& ground, const RobotSetup& rob
 
 ScenarioRun runScenario(const Scenario& scenario, const ScenarioRunOptions& o) {
   ScenarioSetup setup = scenario.build(withOverrides(scenario.parameters(), o.overrides));
+  // An empty default keeps each joint's own actuator type (a described controller's [[actuator]]).
   const std::string actuator = o.actuator.empty() ? setup.default_actuator : o.actuator;
-  const ActuatorKind kind = parseActuatorKind("--actuator", actuator);
-  for (auto& a : setup.robot.actuators) a.kind = kind;
+  if (!actuator.empty()) {
+    const ActuatorKind kind = parseActuatorKind("--actuator", actuator);
+    for (auto& a : setup.robot.actuators) a.kind = kind;
+  }
   if (o.t_end_s > 0.0) setup.options.t_end_s = o.t_end_s;
   if (o.control) setup.options.control = *o.control;
   if (o.relative_tolerance > 0.0) setup.options.integrator.relative_tolerance = o.relative_tolerance;
@@ -66,7 +69,7 @@ ScenarioRun runScenario(const Scenario& scenario, const ScenarioRunOptions& o) {
 
   ScenarioRun run;
   run.scenario = scenario.name();
-  run.actuator = actuator;
+  run.actuator = actuator.empty() ? "per joint" : actuator;
   run.control = setup.options.control == ControlMode::kContinuous ? "continuous" : "sampled";
   if (o.engine == SimulationEngine::kMujoco) {
     run.sim = simulateMujoco(setup.robot, *setup.controller, setup.qpos0, setup.qvel0, setup.options);
