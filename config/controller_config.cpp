@@ -268,6 +268,7 @@ CriterionDescription criterion(const toml::table& t, size_t index) {
 void readSimulation(const TomlTableReader& top, RunDescription& run) {
   const SubTable s = subTable(top, "simulation");
   const TomlTableReader r(*s.table, s.prefix);
+  run.where = s.prefix;
   r.allowOnly({"duration", "keyframe", "initial_qpos", "initial_qvel", "rtol", "atol", "trace_points"});
   run.duration_s = r.optionalNumber("duration", {0.0, 86400.0, true, false, false, "s"}).value_or(run.duration_s);
   run.keyframe = r.optionalString("keyframe").value_or("");

@@ -113,6 +113,7 @@ struct RunDescription {
   double relative_tolerance = 0.0, absolute_tolerance = 0.0;  ///< 0: the engine's defaults
   std::vector<std::string> trace_points;
   std::vector<CriterionDescription> criteria;
+  std::string where = "[simulation] ";  ///< how messages name the [simulation] table (with its line)
 };
 
 struct SimulationDescription {

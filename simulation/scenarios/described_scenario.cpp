@@ -80,12 +80,12 @@ ScenarioSetup DescribedScenario::build(const ScenarioParameters&) const {
   s.default_actuator = "";  // each [[actuator]] keeps its own type
   if (!d_.run.keyframe.empty()) {
     const int key = mj_name2id(m, mjOBJ_KEY, d_.run.keyframe.c_str());
-    if (key < 0) throw ParameterError("[simulation] keyframe", "'" + d_.run.keyframe + "' is not a keyframe of " + model_path_);
+    if (key < 0) throw ParameterError(d_.run.where + "keyframe", "'" + d_.run.keyframe + "' is not a keyframe of " + model_path_);
     s.qpos0 = Eigen::Map<const Eigen::VectorXd>(m->key_qpos + key * m->nq, m->nq);
   } else {
-    s.qpos0 = initialVector("[simulation] initial_qpos", d_.run.initial_qpos, m->nq, m->qpos0);
+    s.qpos0 = initialVector(d_.run.where + "initial_qpos", d_.run.initial_qpos, m->nq, m->qpos0);
   }
-  s.qvel0 = initialVector("[simulation] initial_qvel", d_.run.initial_qvel, m->nv, nullptr);
+  s.qvel0 = initialVector(d_.run.where + "initial_qvel", d_.run.initial_qvel, m->nv, nullptr);
   {  // the components' forces must be resolvable where the run starts, as its sensors read it
     RobotData start(s.robot.model);
     start.setState(s.qpos0, s.qvel0, false);

@@ -1,0 +1,238 @@
+// Controllers described in TOML (config/controller_config, simulation/controllers/described_controller):
+// the set-point functions, the implicit design constraints of the parallel split, Spring Turkey's
+// knee bends re-expressed against the built-in C++ controller (torques and whole traces), the
+// state machine, and the errors a controller file can make.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "config/controller_config.hpp"
+#include "models/mechanisms/planar_legs.hpp"
+#include "models/parameter_error.hpp"
+#include "simulation/controllers/described_controller.hpp"
+#include "simulation/controllers/spring_turkey_controllers.hpp"
+#include "simulation/scenarios/described_scenario.hpp"
+#include "simulation/scenarios/scenario_runner.hpp"
+
+namespace vmc {
+namespace {
+
+const std::string kExamples = std::string(VMC_SOURCE_DIR) + "/examples/";
+
+TEST(TimeFunction, RampSinusoidPiecewiseValuesAndRates) {
+  TimeFunction ramp;
+  ramp.kind = TimeFunction::Kind::kRamp;
+  ramp.from = 1.0, ramp.to = 3.0, ramp.t0_s = 1.0, ramp.t1_s = 2.0;
+  EXPECT_DOUBLE_EQ(ramp.at(0.5), 1.0);
+  EXPECT_DOUBLE_EQ(ramp.at(1.25), 1.5);
+  EXPECT_DOUBLE_EQ(ramp.at(5.0), 3.0);
+  EXPECT_DOUBLE_EQ(ramp.rate(1.5), 2.0);
+  EXPECT_DOUBLE_EQ(ramp.rate(2.5), 0.0);
+  TimeFunction sine;
+  sine.kind = TimeFunction::Kind::kSinusoid;
+  sine.mean = 0.4, sine.amplitude = 0.05, sine.period_s = 2.0, sine.phase_rad = 0.3;
+  TimeFunction pwl;
+  pwl.kind = TimeFunction::Kind::kPiecewiseLinear;
+  pwl.times_s = {0.0, 1.0, 3.0};
+  pwl.values = {0.15, 0.15, -0.05};
+  EXPECT_DOUBLE_EQ(pwl.at(2.0), 0.05);
+  EXPECT_DOUBLE_EQ(pwl.at(9.0), -0.05);
+  for (const TimeFunction* f : {&ramp, &sine, &pwl})
+    for (double t : {0.37, 1.4, 1.77, 2.2}) {  // the rate is the derivative of the value (away from kinks)
+      const double h = 1e-6;
+      EXPECT_NEAR(f->rate(t), (f->at(t + h) - f->at(t - h)) / (2 * h), 1e-6) << t;
+    }
+}
+
+TEST(ParallelDistribution, ImplicitEqualTorqueConstraintGivesTheDualLegSplit) {
+  // Eq 3.13 written implicitly (f_theta_l - f_theta_r = 0 over the stacked forces) must give the
+  // same split as the explicit form dualLegProblem writes by hand.
+  const PlanarLegGeometry g;
+  Eigen::Matrix<double, 6, 1> q;
+  q << -0.6, 1.1, -0.4, -0.3, 1.2, -0.8;
+  ParallelProblem implicit = dualLegProblem(g, q);
+  Eigen::MatrixXd D = Eigen::MatrixXd::Zero(1, 6);
+  D(0, 2) = 1.0;
+  D(0, 5) = -1.0;
+  implicit.design = explicitDesignConstraints(implicit, D);
+  const Eigen::Vector3d F(12.0, 98.1, -3.0);
+  const Eigen::VectorXd expected = distributeSquare(dualLegProblem(g, q), F), got = distributeSquare(implicit, F);
+  EXPECT_LT((got - expected).norm(), 1e-10 * expected.norm());
+}
+
+SimulationDescription kneeBendsFile() { return readControllerFile(kExamples + "knee-bends/controller.toml"); }
+
+TEST(DescribedController, KneeBendsTorquesEqualTheBuiltInController) {
+  // The same body components from the same sensors, the kinematics from MuJoCo's copy of the MJCF
+  // instead of the closed form, the split from the generic section 2.6 problem instead of eqs 3.8-3.17.
+  const DescribedController described(RobotModel::load(kExamples + "knee-bends/robot.xml"), kneeBendsFile().controller);
+  const KneeBendsController builtin(KneeBendsController::Parameters{});
+  ASSERT_EQ(described.actuatedJoints(), builtin.actuatedJoints());
+  std::srand(7);
+  for (int trial = 0; trial < 20; ++trial) {
+    Sensors s;
+    auto noise = [] { return 0.1 * (2.0 * std::rand() / RAND_MAX - 1.0); };
+    s.t_s = 0.3 * trial;
+    s.joint_angles_rad = Eigen::Vector4d(-0.7 + noise(), 1.3 + noise(), -0.5 + noise(), 1.2 + noise());
+    s.joint_rates_rad_s = Eigen::Vector4d(noise(), noise(), noise(), noise()) * 5.0;
+    s.body_pitch_rad = noise();
+    s.body_pitch_rate_rad_s = 3.0 * noise();
+    const Command a = builtin.evaluate(s), b = described.evaluate(s);
+    EXPECT_LT((a.torque_n_m - b.torque_n_m).norm(), 1e-9 * (1.0 + a.torque_n_m.norm())) << trial;
+    EXPECT_NEAR(a.virtual_dissipation_w, b.virtual_dissipation_w, 1e-9);
+  }
+}
+
+TEST(DescribedController, OneLimpAnkleLegWithFreeXIsTheThesisSingleLegMap) {
+  // One path from the left foot with f_x left to the natural constraint (free_axes = ["x"]) is the
+  // limp-ankle leg of eqs 3.6-3.7: [tau_k; tau_h] = T [f_z; f_theta].
+  SimulationDescription d = kneeBendsFile();
+  ComponentDescription& c = d.controller.components[1];  // the constant force
+  c.from = {"left_foot"};
+  c.equal_torques.clear();
+  c.free_axes = {VirtualAxis::kX};
+  c.force = {0.0, 60.0, 2.5};
+  d.controller.components.erase(d.controller.components.begin());
+  const DescribedController described(RobotModel::load(kExamples + "knee-bends/robot.xml"), d.controller);
+  for (double pitch : {-0.1, 0.0, 0.15}) {
+    Sensors s;
+    s.joint_angles_rad = Eigen::Vector4d(-0.8, 1.4, 0.2, 0.9);
+    s.joint_rates_rad_s = Eigen::Vector4d::Zero();
+    s.body_pitch_rad = pitch;
+    const Eigen::Vector3d thesis = thesisLegAngles({pitch, -0.8, 1.4});
+    const Eigen::Vector2d knee_hip = limpAnkleMap(SpringTurkeyGeometry{}.planarLeg(), thesis).torque_map * Eigen::Vector2d(60.0, 2.5);
+    const Command cmd = described.evaluate(s);
+    EXPECT_NEAR(cmd.torque_n_m(0), knee_hip(1), 1e-9);  // left hip
+    EXPECT_NEAR(cmd.torque_n_m(1), knee_hip(0), 1e-9);  // left knee
+    EXPECT_EQ(cmd.torque_n_m(2), 0.0);
+    EXPECT_EQ(cmd.torque_n_m(3), 0.0);
+  }
+}
+
+std::vector<double> column(const TraceTable& t, const std::string& name) { return t.values(name); }
+
+TEST(DescribedScenario, KneeBendsTraceMatchesTheBuiltInScenario) {
+  const std::string dir = kExamples + "knee-bends/";
+  const DescribedScenario described(dir + "robot.xml", kneeBendsFile(), "knee-bends-toml");
+  ScenarioRunOptions o;
+  o.t_end_s = 2.5;  // past the first set-point period (the start transient), a few seconds of CPU
+  const ScenarioRun a = runScenario(findScenario("knee-bends"), o), b = runScenario(described, o);
+  ASSERT_TRUE(a.sim.complete && b.sim.complete);
+  ASSERT_EQ(a.sim.trace.rows.size(), b.sim.trace.rows.size());
+  double worst_angle = 0.0, worst_torque = 0.0;
+  for (const std::string& j : springTurkeyJoints()) {
+    const auto qa = column(a.sim.trace, "q_" + j), qb = column(b.sim.trace, "q_" + j);
+    const auto ta = column(a.sim.trace, "tau_" + j), tb = column(b.sim.trace, "tau_" + j);
+    for (size_t i = 0; i < qa.size(); ++i) {
+      worst_angle = std::max(worst_angle, std::abs(qa[i] - qb[i]));
+      worst_torque = std::max(worst_torque, std::abs(ta[i] - tb[i]));
+    }
+  }
+  // Integration accuracy: rtol 1e-6, atol 1e-6 (the built-in's tolerances, also the file's).
+  EXPECT_LT(worst_angle, 1e-4) << "rad";
+  EXPECT_LT(worst_torque, 1e-2) << "N m";
+  // The height the example's spring measures is the built-in's minus the foot radius (0.01 m).
+  const auto za = column(a.sim.trace, "z_m"), zb = column(b.sim.trace, "body_z_m");
+  for (size_t i = 0; i < za.size(); i += 50) EXPECT_NEAR(za[i] - 0.01, zb[i], 1e-4);
+}
+
+TEST(DescribedScenario, ArmPressExampleSwitchesStatesAndPasses) {
+  const std::string dir = kExamples + "arm-press/";
+  const DescribedScenario arm(dir + "robot.xml", readControllerFile(dir + "controller.toml"), "arm-press");
+  const ScenarioRun run = runScenario(arm, {});
+  ASSERT_TRUE(run.sim.complete) << run.sim.failure;
+  for (const Criterion& c : run.evaluation.criteria) EXPECT_TRUE(c.pass) << c.name << " = " << c.value << " (" << c.limit << ")";
+  // approach -> press on the fingertip's switch, press -> lift 1.5 s later, lift -> done on the height.
+  const auto state = run.sim.trace.values("state"), t = run.sim.trace.values("t_s");
+  double t_press = -1.0, t_lift = -1.0;
+  for (size_t i = 1; i < state.size(); ++i) {
+    if (state[i] == 1 && state[i - 1] == 0) t_press = t[i];
+    if (state[i] == 2 && state[i - 1] == 1) t_lift = t[i];
+  }
+  ASSERT_GT(t_press, 0.0);
+  EXPECT_NEAR(t_lift - t_press, 1.5, 0.011);  // trace rows every 5 ms, transitions at 1 ms ticks
+}
+
+/// Writes a controller file into a fresh temporary folder; returns its path.
+std::string writeFile(const std::string& name, const std::string& text) {
+  const auto dir = std::filesystem::temp_directory_path() / "vmc_described_controller_test";
+  std::filesystem::create_directories(dir);
+  const auto path = dir / name;
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const ParameterError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+const std::string kArm = R"(
+[[actuator]]
+joint = "shoulder"
+[[actuator]]
+joint = "elbow"
+[[actuator]]
+joint = "wrist"
+)";
+
+TEST(ControllerConfig, ErrorsNameTheKeyAndTheLine) {
+  const std::string model = kExamples + "arm-press/robot.xml";
+  auto error = [&](const std::string& text) {
+    return errorOf([&] {
+      const SimulationDescription d = readControllerFile(writeFile("c.toml", text));
+      DescribedScenario(model, d, "t").build({});
+    });
+  };
+  EXPECT_NE(error(kArm + "[[component]]\nname = \"a\"\ntype = \"spring_damper\"\nfrom = \"world\"\nto = \"hand\"\naxes = [\"x\"]\nstifness = 3\n")
+                .find("[[component]] 'a' (line 8): stifness: unknown key"), std::string::npos);
+  EXPECT_NE(error(kArm + "[[component]]\nname = \"a\"\ntype = \"spring_damper\"\nfrom = \"world\"\nto = \"hand\"\naxes = [\"x\"]\nstiffness = -3\n")
+                .find("[[component]] 'a' (line 8): stiffness = -3 is invalid"), std::string::npos);
+  EXPECT_NE(error(kArm + "[[component]]\nname = \"a\"\ntype = \"spring_damper\"\nfrom = \"wrld\"\nto = \"hand\"\naxes = [\"x\"]\n")
+                .find("[[component]] 'a' (line 8): from: 'wrld' is neither a site nor a body"), std::string::npos);
+  EXPECT_NE(error(kArm + "[[component]]\nname = \"a\"\ntype = \"spring_damper\"\nfrom = \"world\"\nto = \"hand\"\naxes = [\"x\", \"q\"]\n")
+                .find("axes[1] = 'q' is invalid"), std::string::npos);
+  EXPECT_NE(error("[[actuator]]\njoint = \"knee\"\n").find("[[actuator]] knee: joint: 'knee' is not a joint"), std::string::npos);
+  EXPECT_NE(error(kArm + "[[actuator]]\njoint = \"elbow\"\n").find("is given twice"), std::string::npos);
+  EXPECT_NE(error(kArm + "[[actuator]]\njoint = \"x\"\ntype = \"sea\"\nbw = 3\n").find("[[actuator]] 4 (line 8): bw: applies to type = \"bandlimited\" only"),
+            std::string::npos);
+  EXPECT_NE(error(kArm + "[[criterion]]\ncolumn = \"q_knee\"\nstatistic = \"max\"\nmax = 1\n").find("[[criterion]] 1 (line 8): column: 'q_knee' is not a trace column"),
+            std::string::npos);
+  EXPECT_NE(error(kArm + "[[state]]\nname = \"a\"\ncomponents = [\"b\"]\n").find("[[state]] 'a' (line 8): components: 'b' is not a [[component]]"),
+            std::string::npos);
+  EXPECT_NE(error(kArm + "[[state]]\nname = \"a\"\n[[transition]]\nfrom = \"a\"\nto = \"c\"\nafter = 1\n").find("[[transition]] 1 (line 10): to: 'c' is not a [[state]]"),
+            std::string::npos);
+  EXPECT_NE(error(kArm + "[[state]]\nname = \"a\"\n[[transition]]\nfrom = \"a\"\nto = \"a\"\ncontact = [\"fingertip\"]\n").find("'fingertip' has no contact switch"),
+            std::string::npos);
+  EXPECT_NE(error(kArm + "[simulation]\ninitial_qpos = [0, 0]\n").find("[simulation] (line 8) initial_qpos: has 2 values; the model has 3"),
+            std::string::npos);
+  EXPECT_NE(error(kArm + "[simulation]\nduration = 1\nmystery = 2\n").find("[simulation] (line 8) mystery: unknown key"), std::string::npos);
+  EXPECT_NE(error("x = [1,\n").find("malformed TOML at line 1"), std::string::npos);
+}
+
+TEST(ControllerConfig, RefusesComponentsTheSensorsCannotMeasureOrTheJointsCannotRealise) {
+  const std::string model = kExamples + "knee-bends/robot.xml";
+  SimulationDescription d = kneeBendsFile();
+  // From the world to the torso: the boom's slides have no sensor.
+  d.controller.components[0].from = {"world"};
+  EXPECT_NE(errorOf([&] { DescribedController(RobotModel::load(model), d.controller); }).find("depends on joint 'root_x', which no sensor reads"),
+            std::string::npos);
+  // One leg alone crosses the limp point foot (the pitch hinge, read but not driven): its force
+  // needs a free axis (eq 3.6), checked where the run starts.
+  d = kneeBendsFile();
+  d.controller.components[0].from = {"left_foot"};
+  d.controller.components[0].equal_torques.clear();
+  d.controller.components.pop_back();
+  EXPECT_NE(errorOf([&] { DescribedScenario(model, d, "t").build({}); }).find("[[component]] 'body' (line 71): free_axes"), std::string::npos);
+  d.controller.components[0].free_axes = {VirtualAxis::kX};
+  EXPECT_EQ(errorOf([&] { DescribedScenario(model, d, "t").build({}); }), "(no error)");
+}
+
+}  // namespace
+}  // namespace vmc
