@@ -28,6 +28,15 @@ target_compile_definitions(vmc_cli_tests PRIVATE VMC_BINARY="$<TARGET_FILE:vmc>"
 add_dependencies(vmc_cli_tests vmc)
 gtest_discover_tests(vmc_cli_tests DISCOVERY_TIMEOUT 60)
 
+# Issue 13 part 3: every examples/<name>/ with robot.xml and controller.toml runs and passes its criteria.
+file(GLOB VMC_SIM_EXAMPLES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/examples/*/controller.toml)
+foreach(controller ${VMC_SIM_EXAMPLES})
+  get_filename_component(example_dir ${controller} DIRECTORY)
+  get_filename_component(example ${example_dir} NAME)
+  add_test(NAME example_sim_${example} COMMAND vmc sim --model ${example_dir}/robot.xml --controller ${controller})
+  set_tests_properties(example_sim_${example} PROPERTIES TIMEOUT 120)
+endforeach()
+
 add_executable(vmc_sim_cli_tests cli/sim_cli_test.cpp)
 target_link_libraries(vmc_sim_cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(vmc_sim_cli_tests PRIVATE VMC_BINARY="$<TARGET_FILE:vmc>" VMC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

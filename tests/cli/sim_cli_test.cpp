@@ -316,3 +316,50 @@ TEST(SimTune, HeightTrackingImprovesWhileStillWalking) {
 }
 
 }  // namespace
+
+namespace {
+
+// Issue 13 part 3: your own robot and controller (examples/), without C++.
+const std::string kArmArgs = "sim --model " + std::string(VMC_SOURCE_DIR) + "/examples/arm-press/robot.xml --controller ";
+
+TEST(SimOwnRobot, ArmExampleWritesItsFolderAndPasses) {
+  const fs::path out = scratch("own-robot");
+  const CommandResult r = vmc(kArmArgs + VMC_SOURCE_DIR + "/examples/arm-press/controller.toml --json --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["pass"].get<bool>());
+  EXPECT_EQ(j["criteria"].size(), 3u);
+  EXPECT_NEAR(j["metrics"]["mean_fingertip_fz_n"].get<double>(), 15.0, 1.5);  // the 15 N virtual push
+  for (const char* f : {"trace.csv", "summary.json"}) EXPECT_TRUE(fs::exists(out / f)) << f;
+  fs::remove_all(out);
+}
+
+TEST(SimOwnRobot, ABadControllerFileIsExit2NamingKeyAndLineAndWritesNothing) {
+  const fs::path out = scratch("own-robot-bad"), dir = scratch("own-robot-files");
+  fs::create_directories(dir);
+  struct Case {
+    std::string toml, names;
+  };
+  for (const Case& c : std::vector<Case>{
+           {"[[actuator]]\njoint = \"elbow\"\ntype = \"magic\"\n", "[[actuator]] 1 (line 1): type = 'magic'"},
+           {"[[actuator]]\njoint = \"elbow\"\n[[component]]\nname = \"c\"\ntype = \"spring_damper\"\nfrom = \"world\"\nto = \"hand\"\n"
+            "axes = [\"x\"]\nset_point = { type = \"sinusoid\", mean = 0.1, amplitude = 0.1 }\n",
+            "[[component]] 'c' (line 3): set_point.period: is missing"},
+           {"[[actuator]]\njoint = \"elbow\"\n[[criterion]]\ncolumn = \"t_s\"\nstatistic = \"median\"\nmax = 1\n",
+            "[[criterion]] 1 (line 3): statistic = 'median' is invalid"},
+           {"[[actuator]]\njoint = \"elbow\"\n[sensors]\nimu_body = \"hand\"\n", "[sensors] imu_body: 'hand' has no free joint"}}) {
+    std::ofstream(dir / "c.toml") << c.toml;
+    const CommandResult r = vmc(kArmArgs + (dir / "c.toml").string() + " --out " + out.string());
+    EXPECT_EQ(r.exit_code, 2) << c.toml << ": " << r.err;
+    EXPECT_NE(r.err.find(c.names), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+  }
+  for (const std::string& args : {std::string("sim --controller x.toml"), kArmArgs + "missing.toml", "sim knee-bends " + kArmArgs.substr(4) + "x.toml"}) {
+    const CommandResult r = vmc(args);
+    EXPECT_EQ(r.exit_code, 2) << args << ": " << r.err;
+  }
+  fs::remove_all(dir);
+}
+
+}  // namespace

@@ -155,6 +155,47 @@ TEST(DescribedScenario, ArmPressExampleSwitchesStatesAndPasses) {
   EXPECT_NEAR(t_lift - t_press, 1.5, 0.011);  // trace rows every 5 ms, transitions at 1 ms ticks
 }
 
+TEST(DescribedController, StatesZeroAndHoldTorquesAndSwitchOnTimeContactAndQuantities) {
+  SimulationDescription d = readControllerFile(kExamples + "arm-press/controller.toml");
+  ControllerDescription& c = d.controller;
+  c.states = {{"a", {"reach"}, {}, {}, ""}, {"b", {"reach"}, {"wrist"}, {"elbow"}, ""}, {"c", {}, {}, {}, ""}};
+  TransitionDescription t1;
+  t1.from = "a", t1.to = "b", t1.after_s = 0.1;
+  TransitionDescription t2;
+  t2.from = "b", t2.to = "c", t2.quantity = "joint.shoulder", t2.above = 0.5;
+  TransitionDescription t3;
+  t3.from = "c", t3.to = "a", t3.contact = {"fingertip"};
+  c.transitions = {t1, t2, t3};
+  DescribedController ctl(RobotModel::load(kExamples + "arm-press/robot.xml"), c);
+  Sensors s;
+  s.joint_angles_rad = Eigen::Vector3d(-0.3, 1.0, 0.85);
+  s.joint_rates_rad_s = Eigen::Vector3d::Zero();
+  s.foot_contact = {false};
+  const Command before = ctl.evaluate(s);
+  ASSERT_GT(before.torque_n_m.cwiseAbs().minCoeff(), 1e-3);
+  s.t_s = 0.05;
+  EXPECT_FALSE(ctl.update(s));  // 0.05 s in state a
+  s.t_s = 0.1;
+  EXPECT_TRUE(ctl.update(s));
+  EXPECT_EQ(ctl.discreteStateName(ctl.discreteState()), "b");
+  s.joint_angles_rad = Eigen::Vector3d(0.1, 0.7, 0.3);  // moved: the elbow's held torque stays, the wrist's is zero
+  const Command in_b = ctl.evaluate(s);
+  EXPECT_EQ(in_b.torque_n_m(1), before.torque_n_m(1));
+  EXPECT_EQ(in_b.torque_n_m(2), 0.0);
+  EXPECT_NE(in_b.torque_n_m(0), before.torque_n_m(0));
+  s.t_s = 0.2;
+  EXPECT_FALSE(ctl.update(s));  // shoulder 0.1 rad, not above 0.5
+  s.joint_angles_rad(0) = 0.6;
+  EXPECT_TRUE(ctl.update(s));
+  EXPECT_EQ(ctl.discreteState(), 2);
+  EXPECT_EQ(ctl.evaluate(s).torque_n_m.norm(), 0.0);  // no component runs in c
+  s.t_s = 0.3;
+  EXPECT_FALSE(ctl.update(s));
+  s.foot_contact = {true};
+  EXPECT_TRUE(ctl.update(s));
+  EXPECT_EQ(ctl.discreteState(), 0);
+}
+
 /// Writes a controller file into a fresh temporary folder; returns its path.
 std::string writeFile(const std::string& name, const std::string& text) {
   const auto dir = std::filesystem::temp_directory_path() / "vmc_described_controller_test";
