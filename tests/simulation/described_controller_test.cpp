@@ -13,6 +13,7 @@
 #include "models/parameter_error.hpp"
 #include "simulation/controllers/described_controller.hpp"
 #include "simulation/controllers/spring_turkey_controllers.hpp"
+#include "simulation/engine/sensor_map.hpp"
 #include "simulation/scenarios/described_scenario.hpp"
 #include "simulation/scenarios/scenario_runner.hpp"
 
@@ -194,6 +195,53 @@ TEST(DescribedController, StatesZeroAndHoldTorquesAndSwitchOnTimeContactAndQuant
   s.foot_contact = {true};
   EXPECT_TRUE(ctl.update(s));
   EXPECT_EQ(ctl.discreteState(), 0);
+}
+
+TEST(DescribedController, AFreeBaseIsSeenThroughTheImuAndTheEncodersOnly) {
+  // The 18-DOF quadruped: the controller's copy knows the trunk's attitude and gyro (IMU) and the
+  // 12 joints, not the base's position or linear velocity; a component from a foot to the trunk
+  // measures the same displacement and rate as the plant's own kinematics.
+  const auto plant = RobotModel::load("zhang_quadruped");
+  ControllerDescription c;
+  for (const std::string& j : plant->jointNames())
+    if (j != "root") c.actuators.push_back(JointActuatorSpec{j});
+  c.imu_body = "torso";
+  ComponentDescription leg;
+  leg.name = "leg";
+  leg.from = {"FL_foot"};
+  leg.to = "torso";
+  leg.axes = {VirtualAxis::kX, VirtualAxis::kY, VirtualAxis::kZ, VirtualAxis::kRoll, VirtualAxis::kPitch, VirtualAxis::kYaw};
+  leg.stiffness = std::vector<double>(6, 0.0);
+  leg.damping = std::vector<double>(6, 1.0);  // F = -X_dot: the measured rate
+  leg.set_point = std::vector<TimeFunction>(6, TimeFunction::constant(0.0));
+  c.components = {leg};
+  const DescribedController ctl(RobotModel::load("zhang_quadruped"), c);
+  RobotData data(plant);
+  std::srand(3);
+  auto noise = [] { return 2.0 * std::rand() / RAND_MAX - 1.0; };
+  for (int trial = 0; trial < 5; ++trial) {
+    Eigen::VectorXd q(plant->nq()), v(plant->nv());
+    for (int i = 0; i < q.size(); ++i) q(i) = 0.5 * noise();
+    for (int i = 0; i < v.size(); ++i) v(i) = 2.0 * noise();
+    q.segment<4>(3).normalize();
+    data.setState(q, v, false);
+    const SensorMap map = SensorMap::of(*plant, ctl.actuatedJoints(), "", "root", 1.0);
+    const Command cmd = ctl.evaluate(map.read(data.mj(), 0.0, {}));
+    const int trunk = plant->bodyId("torso"), foot = plant->siteId("FL_foot");
+    const Eigen::Vector3d X = data.bodyPosition(trunk) - data.sitePosition(foot);
+    Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> jt(3, plant->nv()), jf(3, plant->nv()), jr(3, plant->nv());
+    mj_jacBody(plant->mj(), data.mj(), jt.data(), jr.data(), trunk);
+    mj_jacSite(plant->mj(), data.mj(), jf.data(), nullptr, foot);
+    const Eigen::Vector3d X_dot = (jt - jf) * v, w = jr * v;
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R(data.mj()->xmat + 9 * trunk);
+    const Eigen::AngleAxisd rotation{Eigen::Matrix3d(R)};
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_NEAR(cmd.diagnostics[k], X(k), 1e-12);                                   // leg_x_m ...
+      EXPECT_NEAR(cmd.diagnostics[3 + k], rotation.angle() * rotation.axis()(k), 1e-9);  // leg_roll_rad ...
+      EXPECT_NEAR(cmd.diagnostics[12 + k], -X_dot(k), 1e-9);                          // leg_Fx_n ...
+      EXPECT_NEAR(cmd.diagnostics[15 + k], -w(k), 1e-9);                              // leg_Froll_n_m ...
+    }
+  }
 }
 
 /// Writes a controller file into a fresh temporary folder; returns its path.
