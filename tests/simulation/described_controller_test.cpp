@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
@@ -131,9 +132,12 @@ TEST(DescribedScenario, KneeBendsTraceMatchesTheBuiltInScenario) {
       worst_torque = std::max(worst_torque, std::abs(ta[i] - tb[i]));
     }
   }
+  std::ostringstream worst;
+  worst << "angles " << worst_angle << " rad, torques " << worst_torque << " N m";
+  RecordProperty("largest_difference", worst.str());
   // Integration accuracy: rtol 1e-6, atol 1e-6 (the built-in's tolerances, also the file's).
-  EXPECT_LT(worst_angle, 1e-4) << "rad";
-  EXPECT_LT(worst_torque, 1e-2) << "N m";
+  EXPECT_LT(worst_angle, 1e-5) << "rad";  // measured: 5e-11 rad, 4e-9 N m (round-off: the integrator takes the same steps)
+  EXPECT_LT(worst_torque, 1e-3) << "N m";
   // The height the example's spring measures is the built-in's minus the foot radius (0.01 m).
   const auto za = column(a.sim.trace, "z_m"), zb = column(b.sim.trace, "body_z_m");
   for (size_t i = 0; i < za.size(); i += 50) EXPECT_NEAR(za[i] - 0.01, zb[i], 1e-4);
