@@ -329,9 +329,13 @@ TEST(SimOwnRobot, ArmExampleWritesItsFolderAndPasses) {
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_TRUE(j["pass"].get<bool>());
   EXPECT_EQ(j["criteria"].size(), 3u);
-  EXPECT_NEAR(j["metrics"]["mean_fingertip_fz_n"].get<double>(), 15.0, 1.5);  // the 15 N virtual push
+  EXPECT_NEAR(j["metrics"]["mean_fingertip_fz_n"].get<double>(), 15.0, 0.5);  // the 15 N virtual push
   for (const char* f : {"trace.csv", "summary.json"}) EXPECT_TRUE(fs::exists(out / f)) << f;
   fs::remove_all(out);
+  // MuJoCo's own stepping and contacts give the same press (README: 14.9 N on both).
+  const CommandResult m = vmc(kArmArgs + VMC_SOURCE_DIR + "/examples/arm-press/controller.toml --json --engine mujoco");
+  ASSERT_EQ(m.exit_code, 0) << m.err;
+  EXPECT_NEAR(nlohmann::json::parse(m.out)["metrics"]["mean_fingertip_fz_n"].get<double>(), 15.0, 0.5);
 }
 
 TEST(SimOwnRobot, ABadControllerFileIsExit2NamingKeyAndLineAndWritesNothing) {
