@@ -199,7 +199,7 @@ int SimCommand::run() {
   }
   const ScenarioParameters parameters = withOverrides(scenario.parameters(), options.overrides);  // validated before any work
   const std::optional<ScenarioSearch> search = search_ ? scenario.search() : std::nullopt;
-  if (search_ && !search) throw ParameterError("--search", "scenario " + scenario_ + " has no search (see vmc sim --list)");
+  if (search_ && !search) throw ParameterError("--search", "scenario " + title + " has no search (see vmc sim --list)");
   if (search_ && engine_ == "both") throw ParameterError("--search", "runs on one engine: give --engine cvode or mujoco");
   if (app_->count("--report")) checkReportTarget("--report", report_);
   std::optional<OutputDirectory> out = openOutput(out_dir_);  // refuse a bad --out before simulating

@@ -156,7 +156,7 @@ ComponentDescription component(const toml::table& t, size_t index) {
   c.name = named.string("name");
   c.where = "[[component]] '" + c.name + "'" + lineOf(t) + ": ";
   const TomlTableReader r(t, c.where);
-  const std::string type = r.string("type", {"spring_damper", "polynomial", "constant_force"});
+  const std::string type = r.string("type", {"spring_damper", "polynomial", "constant_force", "virtual_mass"});
   std::vector<std::string> keys = {"name", "type", "from", "to", "axes", "free_axes", "equal_torques"};
   c.from = strings(r, "from");
   if (c.from.empty()) throw ParameterError(r.field("from"), "is missing (a frame: body, site or \"world\"; or an array of them)");
@@ -203,6 +203,13 @@ ComponentDescription component(const toml::table& t, size_t index) {
     }
     c.set_point = setPoint();
     c.damper_follows_set_point = boolean(r, "damper_follows_set_point", true);
+  } else if (type == "virtual_mass") {
+    keys.insert(keys.end(), {"mass", "stiffness", "damping"});
+    r.allowOnly(keys);
+    c.kind = ComponentDescription::Kind::kVirtualMass;
+    c.mass_kg = r.number("mass", {0.0, 1e6, true, false, false, "kg"});
+    c.stiffness = {r.number("stiffness", kGain)};
+    c.damping = {r.optionalNumber("damping", kGain).value_or(0.0)};
   } else {
     keys.push_back("force");
     r.allowOnly(keys);

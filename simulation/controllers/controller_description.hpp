@@ -44,7 +44,7 @@ bool isRotational(VirtualAxis a);
 std::string axisName(VirtualAxis a);  ///< "x", ..., "yaw"
 
 struct ComponentDescription {
-  enum class Kind { kSpringDamper, kPolynomialSpringDamper, kConstantForce };
+  enum class Kind { kSpringDamper, kPolynomialSpringDamper, kConstantForce, kVirtualMass };
   std::string name;
   Kind kind = Kind::kSpringDamper;
   std::vector<std::string> from;  ///< reaction frames; "world" is the world frame
@@ -54,6 +54,9 @@ struct ComponentDescription {
   /// Polynomial: F = -sum_k spring[k] e^(k+1) - sum_k damper[k] v^(k+1) on every axis (odd powers only).
   std::vector<double> spring_coefficients, damping_coefficients;
   std::vector<double> force;                    ///< constant force per axis (N, N m)
+  /// Virtual mass (components.hpp VirtualMass): a mass (kg, or kg m^2 on rotational axes) tied to
+  /// {B} by a spring-damper (stiffness[0], damping[0]), starting at rest where {B} is.
+  double mass_kg = 0.0;
   std::vector<TimeFunction> set_point;          ///< per axis (springs)
   bool damper_follows_set_point = true;         ///< eq 2.9's X_d_dot; false: dampers act against X_dot alone
   /// Axes whose force the natural constraints decide instead of the component (the CFS of eq

@@ -41,6 +41,7 @@ struct DescribedController::Component {
   std::unique_ptr<VirtualComponent> law;      ///< the eq 2.8 force law (components.hpp)
   std::vector<int> free_axes;                 ///< indices into axes
   std::vector<std::pair<int, int>> equal_dofs;
+  bool mass_started = false;  ///< a virtual mass is placed at {B}, at rest, at the first update
 
   VectorXd setPoint(double t) const {
     VectorXd x(n);
@@ -158,6 +159,9 @@ DescribedController::DescribedController(std::shared_ptr<const RobotModel> model
       case ComponentDescription::Kind::kConstantForce:
         c->law = std::make_unique<ConstantForce>(Eigen::Map<const VectorXd>(cd.force.data(), c->n));
         break;
+      case ComponentDescription::Kind::kVirtualMass:  // placed at the first update (update())
+        c->law = std::make_unique<VirtualMass>(cd.mass_kg, cd.stiffness.at(0), cd.damping.at(0), VectorXd::Zero(c->n), VectorXd::Zero(c->n));
+        break;
     }
     components_.push_back(std::move(c));
   }
@@ -236,8 +240,9 @@ std::vector<std::string> DescribedController::diagnosticNames() const {
   std::vector<std::string> n;
   for (const auto& c : components_) {
     for (VirtualAxis a : c->d->axes) n.push_back(c->d->name + "_" + axisName(a) + "_" + unitOf(a));
+    const std::string second = c->d->kind == ComponentDescription::Kind::kVirtualMass ? "_mass_" : "_set_";
     if (c->d->kind != ComponentDescription::Kind::kConstantForce)
-      for (VirtualAxis a : c->d->axes) n.push_back(c->d->name + "_" + axisName(a) + "_set_" + unitOf(a));
+      for (VirtualAxis a : c->d->axes) n.push_back(c->d->name + "_" + axisName(a) + second + unitOf(a));
     for (VirtualAxis a : c->d->axes) n.push_back(c->d->name + "_F" + axisName(a) + "_" + forceUnitOf(a));
   }
   return n;
@@ -413,7 +418,8 @@ Command DescribedController::evaluateIn(int state, const Sensors& s) const {
     const Measured ms = measure(c);
     const bool active = state_active_[state][ci];
     VectorXd F = VectorXd::Zero(c.n), set = c.setPoint(s.t_s);
-    if (active) {
+    const bool unplaced_mass = c.d->kind == ComponentDescription::Kind::kVirtualMass && !c.mass_started;
+    if (active && !unplaced_mass) {
       if (c.d->kind == ComponentDescription::Kind::kPolynomialSpringDamper) {
         const VectorXd e = ms.X - set, v = ms.X_dot - c.setPointRate(s.t_s);
         F = c.law->force(e, v, s.t_s);
@@ -428,8 +434,12 @@ Command DescribedController::evaluateIn(int state, const Sensors& s) const {
       for (size_t i = 0; i < ms.J.size() && f.size() > 0; ++i) tau_dofs += ms.J[i].transpose() * f.segment(i * c.n, c.n);  // eq 2.7
     }
     for (int k = 0; k < c.n; ++k) cmd.diagnostics.push_back(ms.X(k));
-    if (c.d->kind != ComponentDescription::Kind::kConstantForce)
+    if (c.d->kind == ComponentDescription::Kind::kVirtualMass) {
+      const VectorXd& p = static_cast<const VirtualMass&>(*c.law).position();
+      for (int k = 0; k < c.n; ++k) cmd.diagnostics.push_back(c.mass_started ? p(k) : ms.X(k));
+    } else if (c.d->kind != ComponentDescription::Kind::kConstantForce) {
       for (int k = 0; k < c.n; ++k) cmd.diagnostics.push_back(set(k));
+    }
     for (int k = 0; k < c.n; ++k) cmd.diagnostics.push_back(F(k));
   }
   const int nj = static_cast<int>(joint_dof_.size()), na = static_cast<int>(d_.actuators.size());
@@ -481,7 +491,26 @@ bool DescribedController::conditionsHold(const TransitionDescription& t, const S
 }
 
 bool DescribedController::update(const Sensors& s) {
-  if (d_.states.empty()) return false;
+  // Virtual masses: placed at rest where {B} is at the first tick, then advanced tick by tick
+  // (semi-implicit Euler, VirtualMass::advance) while their state runs them; their force then
+  // jumps at each tick, so the integrator restarts.
+  bool moved = false;
+  const double dt = s.t_s - last_update_s_;
+  last_update_s_ = s.t_s;
+  for (size_t ci = 0; ci < components_.size(); ++ci) {
+    Component& c = *components_[ci];
+    if (c.d->kind != ComponentDescription::Kind::kVirtualMass) continue;
+    loadSensors(s);
+    const Measured ms = measure(c);
+    if (!c.mass_started) {
+      c.law = std::make_unique<VirtualMass>(c.d->mass_kg, c.d->stiffness[0], c.d->damping[0], ms.X, VectorXd::Zero(c.n));
+      c.mass_started = true;
+    } else if (state_active_[state_][ci] && dt > 0.0) {
+      c.law->advance(ms.X, ms.X_dot, dt);
+      moved = true;
+    }
+  }
+  if (d_.states.empty()) return moved;
   for (const TransitionDescription& t : d_.transitions) {
     if (t.from != d_.states[state_].name || !conditionsHold(t, s)) continue;
     const Command before = evaluateIn(state_, s);  // held joints keep the torque they had at the switch
@@ -491,7 +520,7 @@ bool DescribedController::update(const Sensors& s) {
     state_entered_s_ = s.t_s;
     return true;
   }
-  return false;
+  return moved;
 }
 
 }  // namespace vmc

@@ -8,7 +8,7 @@
 // is refused when the controller is built. Per component, each evaluation:
 //   X = mean_i X_i,  X_i = displacement of {B} from {A_i} (controller_description.hpp),
 //   X_dot = mean_i J_i q_dot,  F = F(X, X_dot, t)  (eq 2.8: SpringDamper, PolynomialSpringDamper,
-//   ConstantForce of virtual_models/components.hpp),
+//   ConstantForce, VirtualMass of virtual_models/components.hpp),
 //   f_i from the parallel distribution of section 2.6 (virtual_models/parallel_distribution.hpp)
 //   with N_i = the rows of J_i^T of the unactuated joints path i crosses and the equal-torque
 //   design constraints; one path: f = F, or with natural constraints f^b = -(N^b)^-1 N^a f^a (2.15)
@@ -77,7 +77,7 @@ class DescribedController : public Controller {
   std::vector<std::vector<int>> state_zero_, state_hold_;  ///< per state, actuatedJoints() indices
   std::vector<std::vector<int>> transition_contacts_, transition_no_contacts_;
   int state_ = 0;
-  double state_entered_s_ = 0.0;
+  double state_entered_s_ = 0.0, last_update_s_ = 0.0;
   Eigen::VectorXd held_torque_;
 };
 

@@ -248,6 +248,48 @@ TEST(DescribedController, AFreeBaseIsSeenThroughTheImuAndTheEncodersOnly) {
   }
 }
 
+TEST(DescribedController, AVirtualMassStartsAtTheFrameAndMovesTickByTick) {
+  SimulationDescription d = readControllerFile(kExamples + "arm-press/controller.toml");
+  ControllerDescription& c = d.controller;
+  ComponentDescription mass;
+  mass.name = "m";
+  mass.kind = ComponentDescription::Kind::kVirtualMass;
+  mass.from = {"world"};
+  mass.to = "fingertip";
+  mass.axes = {VirtualAxis::kX, VirtualAxis::kZ};
+  mass.mass_kg = 2.0, mass.stiffness = {300.0}, mass.damping = {10.0};
+  c.components = {mass};
+  c.states.clear();
+  c.transitions.clear();
+  DescribedController ctl(RobotModel::load(kExamples + "arm-press/robot.xml"), c);
+  Sensors s;
+  s.joint_angles_rad = Eigen::Vector3d(-0.3, 1.0, 0.85);
+  s.joint_rates_rad_s = Eigen::Vector3d::Zero();
+  EXPECT_EQ(ctl.evaluate(s).torque_n_m.norm(), 0.0);  // not placed yet
+  EXPECT_FALSE(ctl.update(s));                        // placed at rest at the fingertip: no force
+  const Command at_rest = ctl.evaluate(s);
+  EXPECT_LT(at_rest.torque_n_m.norm(), 1e-12);
+  const Eigen::Vector2d tip(at_rest.diagnostics[0], at_rest.diagnostics[1]);
+  // The fingertip moves (the shoulder turns 0.03 rad): the mass, left behind, pulls it back; the same VirtualMass
+  // advanced alongside gives the force the torques realise.
+  VirtualMass reference(2.0, 300.0, 10.0, tip, Eigen::Vector2d::Zero());
+  s.joint_angles_rad(0) += 0.03;
+  const Command moved = ctl.evaluate(s);
+  const Eigen::Vector2d X(moved.diagnostics[0], moved.diagnostics[1]);
+  for (int k = 1; k <= 3; ++k) {
+    s.t_s = 0.001 * k;
+    EXPECT_TRUE(ctl.update(s));
+    reference.advance(X, Eigen::Vector2d::Zero(), 0.001);
+  }
+  const Command after = ctl.evaluate(s);
+  const Eigen::VectorXd F = reference.force(X, Eigen::Vector2d::Zero(), 0.0);
+  EXPECT_NEAR(after.diagnostics[2], reference.position()(0), 1e-12);  // m_x_mass_m
+  EXPECT_NEAR(after.diagnostics[4], F(0), 1e-9);                      // m_Fx_n
+  EXPECT_NEAR(after.diagnostics[5], F(1), 1e-9);
+  EXPECT_GT(F(0) * (tip(0) - X(0)), 0.0);  // pulled back toward where it was
+  EXPECT_GT(std::abs(F(0)), 1.0);
+}
+
 /// Writes a controller file into a fresh temporary folder; returns its path.
 std::string writeFile(const std::string& name, const std::string& text) {
   const auto dir = std::filesystem::temp_directory_path() / "vmc_described_controller_test";
@@ -306,6 +348,9 @@ TEST(ControllerConfig, ErrorsNameTheKeyAndTheLine) {
   EXPECT_NE(error(kArm + "[simulation]\ninitial_qpos = [0, 0]\n").find("[simulation] (line 8) initial_qpos: has 2 values; the model has 3"),
             std::string::npos);
   EXPECT_NE(error(kArm + "[simulation]\nduration = 1\nmystery = 2\n").find("[simulation] (line 8) mystery: unknown key"), std::string::npos);
+  const std::string mass = kArm + "[[component]]\nname = \"m\"\ntype = \"virtual_mass\"\nfrom = \"world\"\nto = \"fingertip\"\naxes = [\"x\"]\n";
+  EXPECT_EQ(error(mass + "mass = 1.5\nstiffness = 100\n"), "(no error)");
+  EXPECT_NE(error(mass + "stiffness = 100\n").find("[[component]] 'm' (line 8): mass: is missing"), std::string::npos);
   EXPECT_NE(error("x = [1,\n").find("malformed TOML at line 1"), std::string::npos);
 }
 
