@@ -1,5 +1,6 @@
 #include "cli/sim_command.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -136,8 +137,11 @@ std::unique_ptr<Scenario> SimCommand::describedScenario() const {
     scenario->build({});  // every name and size checked now, before a folder is opened or a second simulated
   } catch (const ParameterError& e) {
     throw ParameterError(controller_file_, e.what());
-  } catch (const std::runtime_error& e) {  // MuJoCo's message for an MJCF that does not load
-    throw ParameterError("--model " + model_, e.what());
+  } catch (const std::runtime_error& e) {  // MuJoCo's message for an MJCF that does not load, on one line
+    std::string message = e.what();
+    std::replace(message.begin(), message.end(), '\n', ' ');
+    while (!message.empty() && message.back() == ' ') message.pop_back();
+    throw ParameterError("--model " + model_, message);
   }
   return scenario;
 }
@@ -159,6 +163,8 @@ int SimCommand::run() {
   }
   std::unique_ptr<Scenario> described;
   if (!model_.empty() || !controller_file_.empty()) described = describedScenario();
+  if (described && !sets_.empty())
+    throw ParameterError("--set", "applies to named scenarios; a controller file's numbers are its own keys (edit the file)");
   if (scenario_.empty() && !described) throw ParameterError("scenario", "is required (one of the names in vmc sim --list)");
   const Scenario& scenario = described ? *described : findScenario(scenario_);
   const std::string title = described ? scenario.name() : scenario_;

@@ -359,9 +359,14 @@ TEST(SimOwnRobot, ABadControllerFileIsExit2NamingKeyAndLineAndWritesNothing) {
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_FALSE(fs::exists(out));
   }
-  for (const std::string& args : {std::string("sim --controller x.toml"), kArmArgs + "missing.toml", "sim knee-bends " + kArmArgs.substr(4) + "x.toml"}) {
-    const CommandResult r = vmc(args);
+  std::ofstream(dir / "robot.xml") << "<mujoco><worldbody><body><geom size='1'/></body></mujoco>";  // unclosed
+  const std::string arm = std::string(VMC_SOURCE_DIR) + "/examples/arm-press/controller.toml";
+  for (const std::string& args : {std::string("sim --controller x.toml"), kArmArgs + "missing.toml", "sim knee-bends " + kArmArgs.substr(4) + "x.toml",
+                                  kArmArgs + arm + " --set k=1", "sim --model " + (dir / "robot.xml").string() + " --controller " + arm}) {
+    const CommandResult r = vmc(args + " --out " + out.string());
     EXPECT_EQ(r.exit_code, 2) << args << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
+    EXPECT_FALSE(fs::exists(out));
   }
   fs::remove_all(dir);
 }
