@@ -163,6 +163,8 @@ int SimCommand::run() {
   }
   std::unique_ptr<Scenario> described;
   if (!model_.empty() || !controller_file_.empty()) described = describedScenario();
+  if (described && !actuator_.empty() && !static_cast<const DescribedScenario&>(*described).description().controller.encoders.empty())
+    throw ParameterError("--actuator", "would drive the encoder-only joints of [sensors] encoders too: give each [[actuator]] its type in the file");
   if (described && !sets_.empty())
     throw ParameterError("--set", "applies to named scenarios; a controller file's numbers are its own keys (edit the file)");
   if (scenario_.empty() && !described) throw ParameterError("scenario", "is required (one of the names in vmc sim --list)");

@@ -24,6 +24,7 @@ class DescribedScenario : public Scenario {
   /// Throws ParameterError naming the controller file's key for names the model does not have,
   /// initial states of the wrong size, criteria on columns the trace will not have.
   ScenarioSetup build(const ScenarioParameters& params) const override;
+  const SimulationDescription& description() const { return d_; }
 
  private:
   std::string model_path_, name_;

@@ -351,9 +351,11 @@ TEST(SimOwnRobot, ABadControllerFileIsExit2NamingKeyAndLineAndWritesNothing) {
             "[[component]] 'c' (line 3): set_point.period: is missing"},
            {"[[actuator]]\njoint = \"elbow\"\n[[criterion]]\ncolumn = \"t_s\"\nstatistic = \"median\"\nmax = 1\n",
             "[[criterion]] 1 (line 3): statistic = 'median' is invalid"},
-           {"[[actuator]]\njoint = \"elbow\"\n[sensors]\nimu_body = \"hand\"\n", "[sensors] imu_body: 'hand' has no free joint"}}) {
+           {"[[actuator]]\njoint = \"elbow\"\n[sensors]\nimu_body = \"hand\"\n", "[sensors] imu_body: 'hand' has no free joint"},
+           {"[[actuator]]\njoint = \"elbow\"\n[sensors]\nencoders = [\"shoulder\", \"wrist\"]\n[simulation]\nduration = 0.1\n#sea", "--actuator"}}) {
     std::ofstream(dir / "c.toml") << c.toml;
-    const CommandResult r = vmc(kArmArgs + (dir / "c.toml").string() + " --out " + out.string());
+    const bool sea = c.toml.find("#sea") != std::string::npos;
+    const CommandResult r = vmc(kArmArgs + (dir / "c.toml").string() + (sea ? " --actuator sea" : "") + " --out " + out.string());
     EXPECT_EQ(r.exit_code, 2) << c.toml << ": " << r.err;
     EXPECT_NE(r.err.find(c.names), std::string::npos) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;

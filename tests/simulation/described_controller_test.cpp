@@ -372,5 +372,29 @@ TEST(ControllerConfig, RefusesComponentsTheSensorsCannotMeasureOrTheJointsCannot
   EXPECT_EQ(errorOf([&] { DescribedScenario(model, d, "t").build({}); }), "(no error)");
 }
 
+TEST(DescribedController, AnEncoderOnlyJointIsSensedCarriesNoTorqueAndConstrainsThePath) {
+  // The arm with a limp wrist: read by an encoder, driven by nothing. The fingertip's (x, z, pitch)
+  // spring crosses it, so one axis must be left to the natural constraint (free_axes).
+  SimulationDescription d = readControllerFile(kExamples + "arm-press/controller.toml");
+  ControllerDescription& c = d.controller;
+  c.actuators.pop_back();
+  c.encoders = {"wrist"};
+  c.states.clear();
+  c.transitions.clear();
+  c.components.erase(c.components.begin() + 4, c.components.end());  // gravity forces and "reach"
+  c.components.erase(c.components.begin() + 2);                      // the hand's weight would turn the limp wrist
+  const std::string model = kExamples + "arm-press/robot.xml";
+  EXPECT_NE(errorOf([&] { DescribedScenario(model, d, "t").build({}); }).find("'reach' (line 72): free_axes"), std::string::npos);
+  c.components.back().free_axes = {VirtualAxis::kPitch};
+  const ScenarioSetup setup = DescribedScenario(model, d, "t").build({});
+  ASSERT_EQ(setup.controller->actuatedJoints(), (std::vector<std::string>{"shoulder", "elbow", "wrist"}));
+  Sensors s;
+  s.joint_angles_rad = Eigen::Vector3d(-0.3, 1.0, 0.85);
+  s.joint_rates_rad_s = Eigen::Vector3d(0.2, -0.1, 0.4);
+  const Command cmd = setup.controller->evaluate(s);
+  EXPECT_EQ(cmd.torque_n_m(2), 0.0);
+  EXPECT_GT(cmd.torque_n_m.head<2>().norm(), 0.1);
+}
+
 }  // namespace
 }  // namespace vmc
