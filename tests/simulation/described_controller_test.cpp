@@ -351,6 +351,13 @@ TEST(ControllerConfig, ErrorsNameTheKeyAndTheLine) {
   const std::string mass = kArm + "[[component]]\nname = \"m\"\ntype = \"virtual_mass\"\nfrom = \"world\"\nto = \"fingertip\"\naxes = [\"x\"]\n";
   EXPECT_EQ(error(mass + "mass = 1.5\nstiffness = 100\n"), "(no error)");
   EXPECT_NE(error(mass + "stiffness = 100\n").find("[[component]] 'm' (line 8): mass: is missing"), std::string::npos);
+  const std::string ramp = kArm + "[[component]]\nname = \"r\"\ntype = \"spring_damper\"\nfrom = \"world\"\nto = \"fingertip\"\naxes = [\"x\", \"z\"]\n";
+  EXPECT_EQ(error(ramp + "set_point = [{ type = \"ramp\", from = 0.5, to = 0.6, t0 = 1, t1 = 2 }, 0.2]\n"), "(no error)");
+  EXPECT_NE(error(ramp + "set_point = [{ type = \"ramp\", from = 0.5, to = 0.6, t0 = 2, t1 = 1 }, 0.2]\n").find("set_point[0].t1 = 1 is invalid: must be after t0"),
+            std::string::npos);
+  EXPECT_NE(error(ramp + "set_point = [0.5]\n").find("set_point: has 1 entries for 2 axes"), std::string::npos);
+  EXPECT_NE(error(ramp + "stiffness = [1, 2, 3]\n").find("stiffness: has 3 values for 2 axes"), std::string::npos);
+  EXPECT_NE(error(ramp + "equal_torques = [[\"elbow\"]]\n").find("equal_torques[0]: must be a pair"), std::string::npos);
   EXPECT_NE(error("x = [1,\n").find("malformed TOML at line 1"), std::string::npos);
 }
 
