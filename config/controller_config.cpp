@@ -1,6 +1,7 @@
 #include "config/controller_config.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <limits>
 
@@ -68,6 +69,16 @@ std::vector<double> perAxis(const TomlTableReader& r, const std::string& key, si
   if (v.size() != n)
     throw ParameterError(r.field(key), "has " + std::to_string(v.size()) + " values for " + std::to_string(n) + " axes");
   return v;
+}
+
+/// A component's or state's name becomes trace columns and quantities: a plain identifier.
+std::string identifier(const TomlTableReader& r, const std::string& key) {
+  const std::string name = r.string(key);
+  const bool plain = !name.empty() && std::all_of(name.begin(), name.end(), [](unsigned char ch) {
+    return std::isalnum(ch) || ch == '_' || ch == '-';
+  });
+  if (!plain) throw ParameterError(r.field(key), "'" + name + "'", "must be letters, digits, _ or - (it names trace columns)");
+  return name;
 }
 
 VirtualAxis parseAxis(const toml::node& node, const std::string& field) {
@@ -153,7 +164,7 @@ JointActuatorSpec actuator(const toml::table& t, size_t index) {
 ComponentDescription component(const toml::table& t, size_t index) {
   ComponentDescription c;
   const TomlTableReader named(t, "[[component]] " + std::to_string(index + 1) + lineOf(t) + ": ");
-  c.name = named.string("name");
+  c.name = identifier(named, "name");
   c.where = "[[component]] '" + c.name + "'" + lineOf(t) + ": ";
   const TomlTableReader r(t, c.where);
   const std::string type = r.string("type", {"spring_damper", "polynomial", "constant_force", "virtual_mass"});
@@ -221,7 +232,7 @@ ComponentDescription component(const toml::table& t, size_t index) {
 
 StateDescription state(const toml::table& t, size_t index) {
   StateDescription s;
-  s.name = TomlTableReader(t, "[[state]] " + std::to_string(index + 1) + lineOf(t) + ": ").string("name");
+  s.name = identifier(TomlTableReader(t, "[[state]] " + std::to_string(index + 1) + lineOf(t) + ": "), "name");
   s.where = "[[state]] '" + s.name + "'" + lineOf(t) + ": ";
   const TomlTableReader r(t, s.where);
   r.allowOnly({"name", "components", "zero_torque", "hold_torque"});

@@ -351,6 +351,7 @@ TEST(ControllerConfig, ErrorsNameTheKeyAndTheLine) {
   const std::string mass = kArm + "[[component]]\nname = \"m\"\ntype = \"virtual_mass\"\nfrom = \"world\"\nto = \"fingertip\"\naxes = [\"x\"]\n";
   EXPECT_EQ(error(mass + "mass = 1.5\nstiffness = 100\n"), "(no error)");
   EXPECT_NE(error(mass + "stiffness = 100\n").find("[[component]] 'm' (line 8): mass: is missing"), std::string::npos);
+  EXPECT_NE(error(kArm + "[[state]]\nname = \"a b\"\n").find("[[state]] 1 (line 8): name = 'a b' is invalid: must be letters"), std::string::npos);
   const std::string ramp = kArm + "[[component]]\nname = \"r\"\ntype = \"spring_damper\"\nfrom = \"world\"\nto = \"fingertip\"\naxes = [\"x\", \"z\"]\n";
   EXPECT_EQ(error(ramp + "set_point = [{ type = \"ramp\", from = 0.5, to = 0.6, t0 = 1, t1 = 2 }, 0.2]\n"), "(no error)");
   EXPECT_NE(error(ramp + "set_point = [{ type = \"ramp\", from = 0.5, to = 0.6, t0 = 2, t1 = 1 }, 0.2]\n").find("set_point[0].t1 = 1 is invalid: must be after t0"),
