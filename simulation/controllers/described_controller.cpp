@@ -65,6 +65,25 @@ DescribedController::~DescribedController() = default;
 
 DescribedController::DescribedController(std::shared_ptr<const RobotModel> model, ControllerDescription description)
     : model_(std::move(model)), d_(std::move(description)), data_(std::make_unique<RobotData>(model_)) {
+  resolveSensors();
+  resolveComponents();
+  resolveStates();
+  // Every component measurable from the sensors, at the model's reference pose (the split's
+  // resolvability depends on the pose: requireResolvable, where a run starts).
+  const mjModel* m = model_->mj();
+  const std::vector<std::string> joints = actuatedJoints();
+  Sensors s0;
+  s0.joint_angles_rad.resize(static_cast<int>(joints.size()));
+  s0.joint_rates_rad_s = VectorXd::Zero(static_cast<int>(joints.size()));
+  for (size_t i = 0; i < joints.size(); ++i) s0.joint_angles_rad(i) = m->qpos0[joint_qpos_[i]];
+  if (pitch_qpos_ >= 0) s0.body_pitch_rad = m->qpos0[pitch_qpos_];
+  if (attitude_qpos_ >= 0) s0.body_attitude = Eigen::Map<const Eigen::Vector4d>(m->qpos0 + attitude_qpos_);
+  loadSensors(s0);
+  for (const auto& c : components_) checkSensed(*c);
+}
+
+/// Joints, encoders, the boom's pitch, the IMU and the contact switches, against the model.
+void DescribedController::resolveSensors() {
   const mjModel* m = model_->mj();
   const int nv = m->nv;
   actuated_dof_.assign(nv, false);
@@ -114,7 +133,11 @@ DescribedController::DescribedController(std::shared_ptr<const RobotModel> model
   for (const std::string& site : d_.contact_sites)
     if (mj_name2id(m, mjOBJ_SITE, site.c_str()) < 0)
       throw ParameterError("[sensors] contact_sites", "'" + site + "' is not a site of " + model_->path());
+}
 
+/// Each component's frames, free axes, design constraints and force law.
+void DescribedController::resolveComponents() {
+  const mjModel* m = model_->mj();
   auto frameOf = [&](const std::string& field, const std::string& name) {
     Frame f;
     if (name == "world") return f;
@@ -165,9 +188,13 @@ DescribedController::DescribedController(std::shared_ptr<const RobotModel> model
     }
     components_.push_back(std::move(c));
   }
+}
 
-  // States: which components run, which joints are zeroed or held.
+/// Which components each state runs, which joints it zeroes or holds; the transitions' names.
+void DescribedController::resolveStates() {
   const std::vector<std::string> joints = actuatedJoints();
+  std::vector<std::string> names;
+  for (const ComponentDescription& cd : d_.components) names.push_back(cd.name);
   if (d_.states.empty()) {
     state_active_.push_back(std::vector<bool>(components_.size(), true));
     state_zero_.emplace_back();
@@ -216,17 +243,6 @@ DescribedController::DescribedController(std::shared_ptr<const RobotModel> model
     }
   }
   held_torque_ = VectorXd::Zero(static_cast<int>(joints.size()));
-
-  // Every component at the model's reference pose: measurable from the sensors, and its force
-  // resolvable by the paths (natural constraints against free axes and design constraints).
-  Sensors s0;
-  s0.joint_angles_rad.resize(static_cast<int>(joints.size()));
-  s0.joint_rates_rad_s = VectorXd::Zero(static_cast<int>(joints.size()));
-  for (size_t i = 0; i < joints.size(); ++i) s0.joint_angles_rad(i) = m->qpos0[joint_qpos_[i]];
-  if (pitch_qpos_ >= 0) s0.body_pitch_rad = m->qpos0[pitch_qpos_];
-  if (attitude_qpos_ >= 0) s0.body_attitude = Eigen::Map<const Eigen::Vector4d>(m->qpos0 + attitude_qpos_);
-  loadSensors(s0);
-  for (const auto& c : components_) checkSensed(*c);
 }
 
 std::vector<std::string> DescribedController::actuatedJoints() const {

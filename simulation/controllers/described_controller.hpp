@@ -58,6 +58,9 @@ class DescribedController : public Controller {
   struct Component;
   struct Measured;
 
+  void resolveSensors();     ///< names of joints, encoders, pitch, IMU, switches -> indices (throws naming the key)
+  void resolveComponents();  ///< frames, free axes, equal torques, force laws
+  void resolveStates();      ///< states' components and joints, transitions' states, switches, quantities
   void loadSensors(const Sensors& s) const;            ///< the controller's own data at the sensed state
   Measured measure(const Component& c) const;          ///< X, X_dot and the path Jacobians (after loadSensors)
   Eigen::VectorXd pathForces(const Component& c, const Measured& m, const Eigen::VectorXd& F) const;
