@@ -168,11 +168,14 @@ ComponentDescription component(const toml::table& t, size_t index) {
   c.where = "[[component]] '" + c.name + "'" + lineOf(t) + ": ";
   const TomlTableReader r(t, c.where);
   const std::string type = r.string("type", {"spring_damper", "polynomial", "constant_force", "virtual_mass"});
-  std::vector<std::string> keys = {"name", "type", "from", "to", "axes", "free_axes", "equal_torques"};
+  std::vector<std::string> keys = {"name", "type", "from", "to", "axes", "frame", "free_axes", "equal_torques"};
   c.from = strings(r, "from");
   if (c.from.empty()) throw ParameterError(r.field("from"), "is missing (a frame: body, site or \"world\"; or an array of them)");
   c.to = r.string("to");
   c.axes = axes(r, "axes");
+  c.in_reaction_frame = r.optionalString("frame", {"world", "from"}).value_or("world") == "from";
+  if (c.in_reaction_frame && (c.from.size() != 1 || c.from[0] == "world"))
+    throw ParameterError(r.field("frame"), "= \"from\" needs one reaction frame (a body or site) in from");
   if (c.axes.empty()) throw ParameterError(r.field("axes"), "is missing (some of x, y, z, roll, pitch, yaw)");
   const size_t n = c.axes.size();
   c.free_axes = axes(r, "free_axes");

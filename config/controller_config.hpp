@@ -12,7 +12,7 @@
 //   [contact]      stiffness (N/m), restitution, reference_mass (kg), friction, slip_velocity (m/s)
 //   [sensors]      encoders, pitch_joint, imu_body, contact_sites, contact_threshold (N)
 //   [[actuator]]   joint, type (ideal | sea | bandlimited), torque_limit, velocity_limit, ks, wn, zn, mm, bw
-//   [[component]]  name, type (spring_damper | polynomial | constant_force | virtual_mass), from, to, axes,
+//   [[component]]  name, type (spring_damper | polynomial | constant_force | virtual_mass), from, to, axes, frame,
 //                  stiffness, damping, set_point, damper_follows_set_point, spring, damper, force, mass,
 //                  free_axes, equal_torques
 //   [[state]]      name, components, zero_torque, hold_torque

@@ -7,7 +7,7 @@
 // bodies or sites, or "world") and an action frame {B}; its generalized displacement X has the
 // listed axes: x, y, z the world-frame position of {B} from {A}, roll, pitch, yaw the rotation of
 // {B} about the world x, y, z axes (the reaction frame stays parallel to the world, as a point
-// foot's {A} does in chapter 3). With several reaction frames X is measured from their mean and the
+// foot's {A} does in chapter 3; or, with frame = "from", in {A}'s own axes). With several reaction frames X is measured from their mean and the
 // force is split over one serial path per frame (section 2.6, eqs 2.11-2.23): the natural
 // constraints are the unactuated joints each path crosses, the design constraints the joints whose
 // torques the user makes equal (Spring Turkey's equal hip torques, eq 3.13).
@@ -59,6 +59,10 @@ struct ComponentDescription {
   double mass_kg = 0.0;
   std::vector<TimeFunction> set_point;          ///< per axis (springs)
   bool damper_follows_set_point = true;         ///< eq 2.9's X_d_dot; false: dampers act against X_dot alone
+  /// Axes in {A}'s own frame instead of the world's (one reaction frame): X = R_A^T (p_B - p_A) and
+  /// the rotation vector of R_A^T R_B, so that a swing leg's set point moves with the body;
+  /// J = R_A^T (J_B - J_A + [p_B - p_A]x J_A,rot) (d/dt R_A^T d = R_A^T (d' + d x w_A)).
+  bool in_reaction_frame = false;
   /// Axes whose force the natural constraints decide instead of the component (the CFS of eq
   /// 2.15: f_x of a limp-ankle leg, eq 3.6). Needed for one path crossing unactuated joints.
   std::vector<VirtualAxis> free_axes;

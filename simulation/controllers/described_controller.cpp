@@ -311,27 +311,30 @@ DescribedController::Measured DescribedController::measure(const Component& c) c
   Eigen::Matrix3d Rb, Ra;
   RowJac jpb, jrb, jpa, jra;
   frameState(c.to, pb, Rb, jpb, jrb);
-  // Rotation of {B} about the world axes: its rotation vector (exact for a planar robot's pitch).
-  const Eigen::AngleAxisd rotation(Rb);
-  const Eigen::Vector3d angles = rotation.angle() * rotation.axis();
   const VectorXd qvel = Eigen::Map<const VectorXd>(d->qvel, nv);
   Measured out;
   out.X = VectorXd::Zero(n);
   out.X_dot = VectorXd::Zero(n);
   for (const Frame& from : c.from) {
     frameState(from, pa, Ra, jpa, jra);
+    // World axes: {B}'s rotation vector (exact for a planar robot's pitch), p_B - p_A. {A}'s axes:
+    // the rotation vector of R_A^T R_B, R_A^T (p_B - p_A) and J = R_A^T (J_B - J_A + [d]x J_A,rot).
+    const bool local = c.d->in_reaction_frame;
+    const Eigen::Matrix3d R = local ? Ra : Eigen::Matrix3d::Identity();
+    const Eigen::Vector3d offset = pb - pa;
+    const Eigen::AngleAxisd rotation(Eigen::Matrix3d(R.transpose() * Rb));
+    const Eigen::Vector3d angles = rotation.angle() * rotation.axis(), position = R.transpose() * offset;
+    Eigen::Matrix3d cross;
+    cross << 0.0, -offset.z(), offset.y(), offset.z(), 0.0, -offset.x(), -offset.y(), offset.x(), 0.0;
+    const MatrixXd jp = R.transpose() * (local ? MatrixXd(jpb - jpa + cross * jra) : MatrixXd(jpb - jpa));
+    const MatrixXd jr = R.transpose() * (local ? MatrixXd(jrb - jra) : MatrixXd(jrb));
     MatrixXd J(n, nv);
     VectorXd X(n);
     for (int k = 0; k < n; ++k) {
       const VirtualAxis a = c.d->axes[k];
       const int i = axisIndex(a);
-      if (isRotational(a)) {
-        X(k) = angles(i);
-        J.row(k) = jrb.row(i);
-      } else {
-        X(k) = pb(i) - pa(i);
-        J.row(k) = jpb.row(i) - jpa.row(i);
-      }
+      X(k) = isRotational(a) ? angles(i) : position(i);
+      J.row(k) = isRotational(a) ? jr.row(i) : jp.row(i);
     }
     out.X += X / static_cast<double>(c.from.size());
     out.X_dot += J * qvel / static_cast<double>(c.from.size());

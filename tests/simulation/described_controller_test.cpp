@@ -290,6 +290,58 @@ TEST(DescribedController, AVirtualMassStartsAtTheFrameAndMovesTickByTick) {
   EXPECT_GT(std::abs(F(0)), 1.0);
 }
 
+TEST(DescribedController, AxesInTheReactionFrameMoveWithIt) {
+  // A foot from the trunk in the trunk's own axes: X = R^T (p_foot - p_trunk) and the relative
+  // rotation; its rate (through J = R^T (J_B - J_A + [d]x J_A,rot)) against a difference in time.
+  const auto plant = RobotModel::load("zhang_quadruped");
+  ControllerDescription c;
+  for (const std::string& j : plant->jointNames())
+    if (j != "root") c.actuators.push_back(JointActuatorSpec{j});
+  c.imu_body = "torso";
+  ComponentDescription leg;
+  leg.name = "swing";
+  leg.from = {"torso"};
+  leg.to = "FL_foot";
+  leg.in_reaction_frame = true;
+  leg.axes = {VirtualAxis::kX, VirtualAxis::kY, VirtualAxis::kZ, VirtualAxis::kRoll, VirtualAxis::kPitch, VirtualAxis::kYaw};
+  leg.stiffness = std::vector<double>(6, 0.0);
+  leg.damping = std::vector<double>(6, 1.0);  // F = -X_dot
+  leg.set_point = std::vector<TimeFunction>(6, TimeFunction::constant(0.0));
+  c.components = {leg};
+  const DescribedController ctl(RobotModel::load("zhang_quadruped"), c);
+  RobotData data(plant);
+  const SensorMap map = SensorMap::of(*plant, ctl.actuatedJoints(), "", "root", 1.0);
+  std::srand(5);
+  auto noise = [] { return 2.0 * std::rand() / RAND_MAX - 1.0; };
+  Eigen::VectorXd q(plant->nq()), v(plant->nv());
+  for (int i = 0; i < q.size(); ++i) q(i) = 0.5 * noise();
+  for (int i = 0; i < v.size(); ++i) v(i) = 2.0 * noise();
+  q.segment<4>(3).normalize();
+  auto measured = [&](const Eigen::VectorXd& qq) {
+    data.setState(qq, v, false);
+    return ctl.evaluate(map.read(data.mj(), 0.0, {})).diagnostics;
+  };
+  const std::vector<double> d0 = measured(q);
+  const int trunk = plant->bodyId("torso"), foot = plant->siteId("FL_foot");
+  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R(data.mj()->xmat + 9 * trunk);
+  const Eigen::Vector3d X = R.transpose() * (data.sitePosition(foot) - data.bodyPosition(trunk));
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(d0[k], X(k), 1e-12);
+  const double h = 1e-6;
+  Eigen::VectorXd qp = q, qm = q;
+  mj_integratePos(plant->mj(), qp.data(), v.data(), h);
+  mj_integratePos(plant->mj(), qm.data(), v.data(), -h);
+  const std::vector<double> dp = measured(qp), dm = measured(qm);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(d0[12 + k], -(dp[k] - dm[k]) / (2 * h), 1e-6) << k;  // swing_F<axis> = -X_dot
+  // Rotational rates are the relative angular velocity in {A}'s axes (a rotation vector's own
+  // rate differs from it in 3-D), as torques need: R^T (w_B - w_A).
+  data.setState(q, v, false);
+  Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> ja(3, plant->nv()), jb(3, plant->nv());
+  mj_jacBody(plant->mj(), data.mj(), nullptr, ja.data(), trunk);
+  mj_jacSite(plant->mj(), data.mj(), nullptr, jb.data(), foot);
+  const Eigen::Vector3d w = R.transpose() * ((jb - ja) * v);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(d0[15 + k], -w(k), 1e-9) << k;
+}
+
 /// Writes a controller file into a fresh temporary folder; returns its path.
 std::string writeFile(const std::string& name, const std::string& text) {
   const auto dir = std::filesystem::temp_directory_path() / "vmc_described_controller_test";
