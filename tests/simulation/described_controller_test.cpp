@@ -201,25 +201,33 @@ TEST(DescribedController, StatesZeroAndHoldTorquesAndSwitchOnTimeContactAndQuant
   EXPECT_EQ(ctl.discreteState(), 0);
 }
 
+/// The quadruped (free base: the IMU on the torso, 12 encoders) with one six-axis damper of unit
+/// gains from `from` to `to`, whose force F = -X_dot reports the measured rate.
+DescribedController rateProbe(const std::string& from, const std::string& to, bool in_reaction_frame) {
+  const auto model = RobotModel::load("zhang_quadruped");
+  ControllerDescription c;
+  for (const std::string& j : model->jointNames())
+    if (j != "root") c.actuators.push_back(JointActuatorSpec{j});
+  c.imu_body = "torso";
+  ComponentDescription probe;
+  probe.name = "probe";
+  probe.from = {from};
+  probe.to = to;
+  probe.in_reaction_frame = in_reaction_frame;
+  probe.axes = {VirtualAxis::kX, VirtualAxis::kY, VirtualAxis::kZ, VirtualAxis::kRoll, VirtualAxis::kPitch, VirtualAxis::kYaw};
+  probe.stiffness = std::vector<double>(6, 0.0);
+  probe.damping = std::vector<double>(6, 1.0);
+  probe.set_point = std::vector<TimeFunction>(6, TimeFunction::constant(0.0));
+  c.components = {probe};
+  return DescribedController(model, c);
+}
+
 TEST(DescribedController, AFreeBaseIsSeenThroughTheImuAndTheEncodersOnly) {
   // The 18-DOF quadruped: the controller's copy knows the trunk's attitude and gyro (IMU) and the
   // 12 joints, not the base's position or linear velocity; a component from a foot to the trunk
   // measures the same displacement and rate as the plant's own kinematics.
   const auto plant = RobotModel::load("zhang_quadruped");
-  ControllerDescription c;
-  for (const std::string& j : plant->jointNames())
-    if (j != "root") c.actuators.push_back(JointActuatorSpec{j});
-  c.imu_body = "torso";
-  ComponentDescription leg;
-  leg.name = "leg";
-  leg.from = {"FL_foot"};
-  leg.to = "torso";
-  leg.axes = {VirtualAxis::kX, VirtualAxis::kY, VirtualAxis::kZ, VirtualAxis::kRoll, VirtualAxis::kPitch, VirtualAxis::kYaw};
-  leg.stiffness = std::vector<double>(6, 0.0);
-  leg.damping = std::vector<double>(6, 1.0);  // F = -X_dot: the measured rate
-  leg.set_point = std::vector<TimeFunction>(6, TimeFunction::constant(0.0));
-  c.components = {leg};
-  const DescribedController ctl(RobotModel::load("zhang_quadruped"), c);
+  const DescribedController ctl = rateProbe("FL_foot", "torso", false);
   RobotData data(plant);
   std::srand(3);
   auto noise = [] { return 2.0 * std::rand() / RAND_MAX - 1.0; };
@@ -240,10 +248,10 @@ TEST(DescribedController, AFreeBaseIsSeenThroughTheImuAndTheEncodersOnly) {
     const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R(data.mj()->xmat + 9 * trunk);
     const Eigen::AngleAxisd rotation{Eigen::Matrix3d(R)};
     for (int k = 0; k < 3; ++k) {
-      EXPECT_NEAR(cmd.diagnostics[k], X(k), 1e-12);                                   // leg_x_m ...
-      EXPECT_NEAR(cmd.diagnostics[3 + k], rotation.angle() * rotation.axis()(k), 1e-9);  // leg_roll_rad ...
-      EXPECT_NEAR(cmd.diagnostics[12 + k], -X_dot(k), 1e-9);                          // leg_Fx_n ...
-      EXPECT_NEAR(cmd.diagnostics[15 + k], -w(k), 1e-9);                              // leg_Froll_n_m ...
+      EXPECT_NEAR(cmd.diagnostics[k], X(k), 1e-12);                                   // probe_x_m ...
+      EXPECT_NEAR(cmd.diagnostics[3 + k], rotation.angle() * rotation.axis()(k), 1e-9);  // probe_roll_rad ...
+      EXPECT_NEAR(cmd.diagnostics[12 + k], -X_dot(k), 1e-9);                          // probe_Fx_n ...
+      EXPECT_NEAR(cmd.diagnostics[15 + k], -w(k), 1e-9);                              // probe_Froll_n_m ...
     }
   }
 }
@@ -294,21 +302,7 @@ TEST(DescribedController, AxesInTheReactionFrameMoveWithIt) {
   // A foot from the trunk in the trunk's own axes: X = R^T (p_foot - p_trunk) and the relative
   // rotation; its rate (through J = R^T (J_B - J_A + [d]x J_A,rot)) against a difference in time.
   const auto plant = RobotModel::load("zhang_quadruped");
-  ControllerDescription c;
-  for (const std::string& j : plant->jointNames())
-    if (j != "root") c.actuators.push_back(JointActuatorSpec{j});
-  c.imu_body = "torso";
-  ComponentDescription leg;
-  leg.name = "swing";
-  leg.from = {"torso"};
-  leg.to = "FL_foot";
-  leg.in_reaction_frame = true;
-  leg.axes = {VirtualAxis::kX, VirtualAxis::kY, VirtualAxis::kZ, VirtualAxis::kRoll, VirtualAxis::kPitch, VirtualAxis::kYaw};
-  leg.stiffness = std::vector<double>(6, 0.0);
-  leg.damping = std::vector<double>(6, 1.0);  // F = -X_dot
-  leg.set_point = std::vector<TimeFunction>(6, TimeFunction::constant(0.0));
-  c.components = {leg};
-  const DescribedController ctl(RobotModel::load("zhang_quadruped"), c);
+  const DescribedController ctl = rateProbe("torso", "FL_foot", true);
   RobotData data(plant);
   const SensorMap map = SensorMap::of(*plant, ctl.actuatedJoints(), "", "root", 1.0);
   std::srand(5);
@@ -331,7 +325,7 @@ TEST(DescribedController, AxesInTheReactionFrameMoveWithIt) {
   mj_integratePos(plant->mj(), qp.data(), v.data(), h);
   mj_integratePos(plant->mj(), qm.data(), v.data(), -h);
   const std::vector<double> dp = measured(qp), dm = measured(qm);
-  for (int k = 0; k < 3; ++k) EXPECT_NEAR(d0[12 + k], -(dp[k] - dm[k]) / (2 * h), 1e-6) << k;  // swing_F<axis> = -X_dot
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(d0[12 + k], -(dp[k] - dm[k]) / (2 * h), 1e-6) << k;  // probe_F<axis> = -X_dot
   // Rotational rates are the relative angular velocity in {A}'s axes (a rotation vector's own
   // rate differs from it in 3-D), as torques need: R^T (w_B - w_A).
   data.setState(q, v, false);
