@@ -47,6 +47,37 @@ Eigen::VectorXd initialVector(const std::string& field, const std::vector<double
   return Eigen::Map<const Eigen::VectorXd>(values.data(), size);
 }
 
+/// Figures as data (plots/ draws them): each component's displacement against its set point (or
+/// its force), each driven joint's desired and applied torque with the state, and a side-view
+/// stick figure through the trace points in their order.
+void describeFigures(const ControllerDescription& c, const std::vector<std::string>& trace_points, ScenarioSetup& s) {
+  TraceFigureSpec components{"components", "Virtual components", 3, {}};
+  for (const ComponentDescription& cd : c.components)
+    for (VirtualAxis a : cd.axes) {
+      const std::string unit = isRotational(a) ? "rad" : "m", axis = axisName(a), base = cd.name + "_" + axis;
+      TracePanel panel{cd.name + " " + axis, axis + " (" + unit + ")", {{base + "_" + unit, axis, false}}};
+      if (cd.kind == ComponentDescription::Kind::kSpringDamper || cd.kind == ComponentDescription::Kind::kPolynomialSpringDamper)
+        panel.series.push_back({base + "_set_" + unit, "set point", true});
+      if (cd.kind == ComponentDescription::Kind::kVirtualMass) panel.series.push_back({base + "_mass_" + unit, "virtual mass", true});
+      components.panels.push_back(panel);
+    }
+  if (!components.panels.empty()) s.figures.push_back(components);
+  TraceFigureSpec joints{"joints", "Joint torques and the state", 3, {}};
+  for (const JointActuatorSpec& a : c.actuators)
+    joints.panels.push_back({a.joint + " torque", "torque (N m)", {{"tau_d_" + a.joint, "desired", true}, {"tau_" + a.joint, "applied", false}}});
+  TracePanel state{"state", "state", {{"state", "state", false}}};
+  for (size_t i = 0; i < c.states.size(); ++i) state.state_names.push_back({static_cast<int>(i), c.states[i].name});
+  joints.panels.push_back(state);
+  s.figures.push_back(joints);
+  if (trace_points.size() >= 2) {
+    StickFigureSpec stick;
+    stick.name = "stick_figure";
+    stick.chains = {{trace_points, false, "robot"}};
+    stick.traced_paths = {trace_points.back()};
+    s.sticks = {stick};
+  }
+}
+
 Criterion judge(const CriterionDescription& c, double value) {
   if (std::isfinite(c.min) && std::isfinite(c.max)) return within(c.name, value, c.min, c.max);
   if (std::isfinite(c.min)) return atLeast(c.name, value, c.min);
@@ -108,6 +139,7 @@ ScenarioSetup DescribedScenario::build(const ScenarioParameters&) const {
       for (const auto& name : columns.columns) known += (known.empty() ? "" : ", ") + name;
       throw ParameterError(k.where + "column", "'" + k.column + "' is not a trace column (" + known + ")");
     }
+  describeFigures(c, s.options.trace_points, s);
   const std::vector<CriterionDescription> criteria = d_.run.criteria;
   s.evaluate = [criteria](const SimulationResult& r) {
     ScenarioEvaluation e;

@@ -330,7 +330,7 @@ TEST(SimOwnRobot, ArmExampleWritesItsFolderAndPasses) {
   EXPECT_TRUE(j["pass"].get<bool>());
   EXPECT_EQ(j["criteria"].size(), 3u);
   EXPECT_NEAR(j["metrics"]["mean_fingertip_fz_n"].get<double>(), 15.0, 0.5);  // the 15 N virtual push
-  for (const char* f : {"trace.csv", "summary.json"}) EXPECT_TRUE(fs::exists(out / f)) << f;
+  for (const char* f : {"trace.csv", "summary.json", "components.png", "joints.svg", "stick_figure.gp"}) EXPECT_TRUE(fs::exists(out / f)) << f;
   fs::remove_all(out);
   // MuJoCo's own stepping and contacts give the same press (README: 14.9 N on both).
   const CommandResult m = vmc(kArmArgs + VMC_SOURCE_DIR + "/examples/arm-press/controller.toml --json --engine mujoco");
