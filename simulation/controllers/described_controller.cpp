@@ -474,7 +474,7 @@ std::vector<std::string> DescribedController::quantityNames() const {
   for (const std::string& j : actuatedJoints()) q.insert(q.end(), {"joint." + j, "joint_rate." + j});
   if (pitch_qpos_ >= 0) q.insert(q.end(), {"pitch", "pitch_rate"});
   for (const ComponentDescription& c : d_.components)
-    for (VirtualAxis a : c.axes) q.push_back("component." + c.name + "." + axisName(a));
+    for (VirtualAxis a : c.axes) q.insert(q.end(), {"component." + c.name + "." + axisName(a), "component_rate." + c.name + "." + axisName(a)});
   return q;
 }
 
@@ -488,10 +488,12 @@ double DescribedController::quantity(const std::string& name, const Sensors& s) 
   if (name == "pitch_rate") return s.body_pitch_rate_rad_s;
   for (const auto& c : components_)
     for (int k = 0; k < c->n; ++k)
-      if (name == "component." + c->d->name + "." + axisName(c->d->axes[k])) {
-        loadSensors(s);
-        return measure(*c).X(k);
-      }
+      for (const bool rate : {false, true})
+        if (name == (rate ? "component_rate." : "component.") + c->d->name + "." + axisName(c->d->axes[k])) {
+          loadSensors(s);
+          const Measured ms = measure(*c);
+          return rate ? ms.X_dot(k) : ms.X(k);
+        }
   throw ParameterError("quantity", "'" + name + "' is not a sensed quantity (" + joined(quantityNames()) + ")");
 }
 

@@ -44,7 +44,8 @@ class DescribedController : public Controller {
   /// split over its paths at these sensor readings (a run calls it with its initial state).
   void requireResolvable(const Sensors& sensors) const;
   /// What a transition's `quantity` may name: "joint.J" (rad), "joint_rate.J" (rad/s), "pitch",
-  /// "pitch_rate", "component.C.AXIS" (the component's displacement X along AXIS).
+  /// "pitch_rate", "component.C.AXIS" (the component's displacement X along AXIS, m or rad),
+  /// "component_rate.C.AXIS" (its rate X_dot, m/s or rad/s).
   std::vector<std::string> quantityNames() const;
   /// A sensed quantity now; throws ParameterError for an unknown name.
   double quantity(const std::string& name, const Sensors& sensors) const;

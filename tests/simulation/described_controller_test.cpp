@@ -199,6 +199,12 @@ TEST(DescribedController, StatesZeroAndHoldTorquesAndSwitchOnTimeContactAndQuant
   s.foot_contact = {true};
   EXPECT_TRUE(ctl.update(s));
   EXPECT_EQ(ctl.discreteState(), 0);
+  // A component's rate is a sensed quantity too: the fingertip's x rate from the joint rates.
+  s.joint_rates_rad_s = Eigen::Vector3d(0.5, 0.0, 0.0);
+  const double h = 1e-6, x = ctl.quantity("component.reach.x", s);
+  Sensors moved = s;
+  moved.joint_angles_rad(0) += 0.5 * h;
+  EXPECT_NEAR(ctl.quantity("component_rate.reach.x", s), (ctl.quantity("component.reach.x", moved) - x) / h, 1e-5);
 }
 
 /// The quadruped (free base: the IMU on the torso, 12 encoders) with one six-axis damper of unit
