@@ -4,7 +4,8 @@
 //
 // A controller uses only what a robot has: joint angles and rates from encoders, the body pitch
 // from the boom (planar robots) or the attitude and gyro (3-D robots), and foot contact switches.
-// It computes its kinematics in closed form (models/mechanisms), never from the simulator.
+// It computes its kinematics in closed form (models/mechanisms) or from its own copy of the model
+// fed by the sensors (described_controller.hpp), never from the simulator.
 
 #include <string>
 #include <vector>
