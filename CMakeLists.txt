@@ -149,6 +149,10 @@ target_compile_definitions(vmc_simulation PRIVATE VMC_DEFAULT_MODELS_DIR="${CMAK
                            VMC_INSTALLED_MODELS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/vmc/robots"
                            VMC_MODELS_DIR_FROM_BINDIR="${VMC_MODELS_DIR_FROM_BINDIR}")
 
+# Controller files (`vmc sim --model --controller`): TOML into the simulation's plain structs.
+add_library(vmc_controller_config config/controller_config.cpp)
+target_link_libraries(vmc_controller_config PUBLIC vmc_config vmc_simulation)
+
 # Plots (gnuplot-iostream) and reports (tables, JSON, CSV).
 file(GLOB VMC_OUTPUT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plots/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/reports/*.cpp)
 add_library(vmc_output ${VMC_OUTPUT_SOURCES})
@@ -160,7 +164,7 @@ file(GLOB VMC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cp
 list(REMOVE_ITEM VMC_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
 add_library(vmc_cli_lib ${VMC_CLI_SOURCES})
 target_include_directories(vmc_cli_lib PUBLIC ${VMC_INCLUDE_ROOT})
-target_link_libraries(vmc_cli_lib PUBLIC vmc_output CLI11::CLI11 tomlplusplus::tomlplusplus)
+target_link_libraries(vmc_cli_lib PUBLIC vmc_output vmc_controller_config CLI11::CLI11 tomlplusplus::tomlplusplus)
 add_executable(vmc cli/main.cpp)
 target_link_libraries(vmc PRIVATE vmc_cli_lib)
 
