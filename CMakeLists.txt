@@ -57,6 +57,8 @@ add_library(vmc_analysis
   analysis/realisability/passivity.cpp
   analysis/realisability/closed_loop.cpp
   analysis/realisability/realisability_report.cpp
+  analysis/realisability/actuator_demand.cpp
+  analysis/realisability/large_force_bandwidth.cpp
   analysis/loci/parameter_locus.cpp
   models/actuators/actuator.cpp
   models/linear/linear_vmc_problem.cpp
@@ -103,6 +105,8 @@ find_package(MPI COMPONENTS CXX)
 add_library(vmc_sweeps
   sweeps/sweep_spec.cpp
   sweeps/analyze_job.cpp
+  sweeps/latin_hypercube.cpp
+  sweeps/tune_polish.cpp
   sweeps/sweep_runner.cpp
   sweeps/sweep_record.cpp
   sweeps/process_group.cpp

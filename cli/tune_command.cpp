@@ -1,5 +1,7 @@
 #include "cli/tune_command.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -42,6 +44,74 @@ nlohmann::json pointJson(const TuneSpec& spec, const TunePoint& p) {
 }
 }  // namespace
 
+namespace {
+
+nlohmann::json startsJson(const TuneSpec& spec, const TuneResult& r) {
+  nlohmann::json starts = nlohmann::json::array();
+  for (size_t k = 0; k < r.starts.size(); ++k) {
+    const TuneStart& s = r.starts[k];
+    nlohmann::json x0 = nlohmann::json::object();
+    for (size_t i = 0; i < spec.variables.size(); ++i) x0[spec.variables[i].name] = s.x0[i];
+    starts.push_back({{"index", k + 1},
+                      {"x0", x0},
+                      {"stop_reason", s.stop_reason},
+                      {"evaluations", s.evaluations},
+                      {"found_feasible", s.found},
+                      {"best", s.found ? pointJson(spec, s.best) : nlohmann::json(nullptr)}});
+  }
+  return starts;
+}
+
+std::string objectiveName(const TuneSpec& spec) {
+  return spec.maximize_variable.empty() ? "minimize " + spec.minimize_output : "maximize " + spec.maximize_variable;
+}
+
+/// history.csv: every evaluation (start 0 is the polish).
+void writeHistory(OutputDirectory& folder, const TuneSpec& spec, const TuneResult& r) {
+  std::vector<std::string> header = {"evaluation", "start"};
+  for (const TuneVariable& v : spec.variables) header.push_back(v.name);
+  header.push_back("objective");
+  for (const TuneConstraint& c : spec.constraints) header.push_back(c.output);
+  header.push_back("feasible");
+  header.push_back("best_feasible_objective");
+  std::vector<Row> rows;
+  for (size_t k = 0; k < r.evaluations_log.size(); ++k) {
+    const TuneEvaluation& e = r.evaluations_log[k];
+    Row row = {static_cast<double>(k + 1), static_cast<double>(e.start)};
+    row.insert(row.end(), e.point.params.begin(), e.point.params.end());
+    row.push_back(e.point.objective);
+    row.insert(row.end(), e.point.constraint_values.begin(), e.point.constraint_values.end());
+    row.push_back(e.point.feasible ? 1.0 : 0.0);
+    row.push_back(r.history[k].second);
+    rows.push_back(row);
+  }
+  writeCsv(folder, "history.csv", header, rows);
+}
+
+/// convergence.csv: the best feasible objective of each start after each of its evaluations.
+Figure convergenceFigure(OutputDirectory& folder, const TuneSpec& spec, const TuneResult& r) {
+  std::vector<std::string> header = {"evaluation_in_start"};
+  size_t longest = 0;
+  for (size_t k = 0; k < r.starts.size(); ++k)
+    header.push_back("start_" + std::to_string(k + 1)), longest = std::max(longest, r.starts[k].best_so_far.size());
+  std::vector<Row> rows;
+  for (size_t e = 0; e < longest; ++e) {
+    Row row = {static_cast<double>(e + 1)};
+    for (const TuneStart& s : r.starts) row.push_back(e < s.best_so_far.size() ? s.best_so_far[e] : NAN);
+    rows.push_back(row);
+  }
+  writeCsv(folder, "convergence.csv", header, rows);
+  std::vector<Series> series;
+  for (size_t k = 0; k < r.starts.size(); ++k)
+    series.push_back({"convergence.csv", 1, static_cast<int>(k) + 2, "start " + std::to_string(k + 1), "lines lw 2", "", 0});
+  const std::string objective_label = axisLabel(spec.maximize_variable.empty() ? spec.minimize_output : spec.maximize_variable);
+  return {"convergence",
+          {{"Convergence: best feasible objective per start (" + objectiveName(spec) + ")", "evaluation of the start",
+            objective_label, false, false, series, ""}}};
+}
+
+}  // namespace
+
 int TuneCommand::run() {
   if (app_->count("--report")) checkReportTarget("--report", report_);
   const int threads = threadCount(jobs_option_, threads_);
@@ -51,27 +121,49 @@ int TuneCommand::run() {
   const TuneResult r = tune(spec, threads);
   nlohmann::json history = nlohmann::json::array();
   for (const auto& [k, f] : r.history) history.push_back({k, jsonNumber(f)});
+  nlohmann::json active = nlohmann::json::array();
+  for (const TuneActive& a : r.active) active.push_back({{"name", a.name}, {"kind", a.kind}});
+  const TuneVerification& v = r.verification;
   const nlohmann::json j = {{"algorithm", spec.algorithm},
-                            {"objective", spec.maximize_variable.empty() ? "minimize " + spec.minimize_output
-                                                                         : "maximize " + spec.maximize_variable},
+                            {"objective", objectiveName(spec)},
                             {"evaluations", r.evaluations},
                             {"starts", spec.starts},
                             {"seed", spec.seed},
                             {"best", pointJson(spec, r.best)},
+                            {"best_start", r.best_start},
                             {"start", pointJson(spec, r.start)},
-                            {"history", history},
-                            {"stop_reasons", r.stop_reasons}};
+                            {"stop_reason", r.stop_reason},
+                            {"stop_reasons", r.stop_reasons},
+                            {"active", active},
+                            {"spread", {{"min", jsonNumber(r.spread_min)}, {"max", jsonNumber(r.spread_max)},
+                                        {"starts_at_best", r.starts_at_best}}},
+                            {"verification", {{"performed", v.performed}, {"verified", v.verified},
+                                              {"budget_exhausted", v.budget_exhausted}, {"evaluations", v.evaluations},
+                                              {"objective_before", jsonNumber(v.objective_before)}, {"summary", v.summary}}},
+                            {"per_start", startsJson(spec, r)},
+                            {"history", history}};
   std::ostringstream text;
   if (json_) text << j.dump() << "\n";
   else {
     text << std::setprecision(10) << "vmc tune (" << spec.algorithm << ", " << spec.starts << " start(s), "
-              << r.evaluations << " evaluations): " << j["objective"].get<std::string>() << "\n";
+         << r.evaluations << " evaluations + " << v.evaluations << " to polish): " << objectiveName(spec) << "\n";
     for (size_t i = 0; i < spec.variables.size(); ++i)
       text << "  " << spec.variables[i].name << ": start " << r.start.params[i] << " -> best " << r.best.params[i] << "\n";
     for (size_t i = 0; i < spec.constraints.size(); ++i)
       text << "  " << spec.constraints[i].output << (spec.constraints[i].is_minimum ? " >= " : " <= ")
-                << spec.constraints[i].bound << ": start " << r.start.constraint_values[i] << ", best "
-                << r.best.constraint_values[i] << "\n";
+           << spec.constraints[i].bound << ": start " << r.start.constraint_values[i] << ", best "
+           << r.best.constraint_values[i] << "\n";
+    text << "  stop reason: " << r.stop_reason << "\n";
+    for (size_t k = 0; k < r.starts.size(); ++k)
+      text << "    start " << k + 1 << ": " << r.starts[k].stop_reason << ", "
+           << (r.starts[k].found ? "local optimum " + std::to_string(r.starts[k].best.objective) : std::string("no feasible point"))
+           << " (" << r.starts[k].evaluations << " evaluations)\n";
+    text << "  spread of the local optima: " << r.spread_min << " to " << r.spread_max << " (" << r.starts_at_best << " of "
+         << r.starts.size() << " starts within 1e-6 of the best)\n";
+    text << "  active: ";
+    for (size_t k = 0; k < r.active.size(); ++k) text << (k ? ", " : "") << r.active[k].name;
+    text << (r.active.empty() ? "nothing binds\n" : "\n");
+    text << "  verified: " << v.summary << "\n";
   }
   writeStdout(text.str());
   if (OutputDirectory* folder = out ? &*out : scratch ? &*scratch : nullptr) {
@@ -80,14 +172,8 @@ int TuneCommand::run() {
     recorded["constraint_bounds"] = bounds;
     recorded["run"] = runJson(command_line_);
     folder->writeFile("tune.json", recorded.dump(2) + "\n");
-    std::vector<Row> rows;
-    for (const auto& [k, f] : r.history) rows.push_back({static_cast<double>(k), f});
-    writeCsv(*folder, "history.csv", {"evaluation", "best_feasible_objective"}, rows);
-    const std::string objective_label =
-        axisLabel(spec.maximize_variable.empty() ? spec.minimize_output : spec.maximize_variable);
-    renderFigures(*folder, {{"convergence",
-                             {{"Convergence: best feasible objective (" + j["objective"].get<std::string>() + ")", "evaluation",
-                               objective_label, false, false, {{"history.csv", 1, 2, "best so far", "lines lw 2 lc rgb '#0060ad'", "", 0}}, ""}}}});
+    writeHistory(*folder, spec, r);
+    renderFigures(*folder, {convergenceFigure(*folder, spec, r)});
     folder->commit();
     if (out) std::cerr << "vmc tune: wrote " << out->target().string() << "\n";
     if (!report_.empty()) finishReport("tune", *folder, report_, scratch.has_value());

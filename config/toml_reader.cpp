@@ -158,6 +158,13 @@ std::optional<std::string> TomlTableReader::optionalString(const std::string& ke
   return tomlNodeString(*node, field(key), allowed);
 }
 
+std::optional<bool> TomlTableReader::optionalBool(const std::string& key) const {
+  const toml::node* node = table_.get(key);
+  if (!node) return std::nullopt;
+  if (const std::optional<bool> b = node->value_exact<bool>()) return *b;
+  throw ParameterError(field(key), "must be true or false, got " + typeName(*node));
+}
+
 std::string TomlTableReader::string(const std::string& key, const std::vector<std::string>& allowed) const {
   const std::optional<std::string> v = optionalString(key, allowed);
   if (!v) throw ParameterError(field(key), "is missing (a string" + (allowed.empty() ? "" : ": " + list(allowed)) + ")");

@@ -70,6 +70,8 @@ class TomlTableReader {
   /// A required string, one of allowed unless allowed is empty.
   std::string string(const std::string& key, const std::vector<std::string>& allowed = {}) const;
   std::optional<std::string> optionalString(const std::string& key, const std::vector<std::string>& allowed = {}) const;
+  /// true or false; anything else (1, "yes") is an error naming the key.
+  std::optional<bool> optionalBool(const std::string& key) const;
   /// nullptr if absent; throws if present with another type.
   const toml::array* optionalArray(const std::string& key) const;
   const toml::table* optionalTable(const std::string& key) const;

@@ -4,11 +4,14 @@
 #include <cmath>
 #include <map>
 
+#include "analysis/realisability/actuator_demand.hpp"
 #include "analysis/realisability/closed_loop.hpp"
+#include "analysis/realisability/large_force_bandwidth.hpp"
 #include "analysis/realisability/passivity.hpp"
 #include "analysis/realisability/prepared_problem.hpp"
 #include "analysis/realisability/small_gain.hpp"
 #include "analysis/realisability/spreads.hpp"
+#include "models/parameter_error.hpp"
 
 namespace vmc {
 
@@ -20,7 +23,36 @@ const std::vector<std::string>& analyzeOutputNames() {
   return names;
 }
 
-std::vector<double> evaluateAnalyzeOutputs(const ProblemConfig& config, const std::vector<std::string>& outputs) {
+const std::vector<std::string>& referenceOutputNames() {
+  static const std::vector<std::string> names = {"peak_actuator_torque", "peak_spring_deflection", "peak_motor_speed"};
+  return names;
+}
+
+const std::vector<std::string>& largeForceOutputNames() {
+  static const std::vector<std::string> names = {"large_force_bandwidth"};
+  return names;
+}
+
+std::vector<std::string> analyzeOutputNames(const AnalyzeOutputSettings& settings) {
+  std::vector<std::string> names = analyzeOutputNames();
+  if (settings.reference) names.insert(names.end(), referenceOutputNames().begin(), referenceOutputNames().end());
+  if (settings.large_force) names.insert(names.end(), largeForceOutputNames().begin(), largeForceOutputNames().end());
+  return names;
+}
+
+namespace {
+
+/// The SEA's spring as the problem states it; none for a rigid actuator.
+std::optional<SeaSpring> springOf(const ProblemConfig& config) {
+  if (config.actuator == "sea") return SeaSpring{config["ks"], 0.0};
+  if (config.actuator == "sea-physical") return SeaSpring{config["ks"], config["bs"]};
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::vector<double> evaluateAnalyzeOutputs(const ProblemConfig& config, const std::vector<std::string>& outputs,
+                                           const AnalyzeOutputSettings& settings) {
   const PreparedProblem problem(config.build());  // roots and realisations once for every output
   const auto wants = [&outputs](std::initializer_list<const char*> names) {
     for (const char* n : names)
@@ -49,6 +81,24 @@ std::vector<double> evaluateAnalyzeOutputs(const ProblemConfig& config, const st
   if (wants({"cl_max_re", "stable"})) {
     v["cl_max_re"] = maxRealPart(problem.actualPoles());
     v["stable"] = isStable(problem.actualPoles()) ? 1.0 : 0.0;
+  }
+  if (wants({"peak_actuator_torque", "peak_spring_deflection", "peak_motor_speed"})) {
+    if (!settings.reference) throw ParameterError("reference", "the peak_* outputs need a [reference] table");
+    if (!problem.isSiso())
+      throw ParameterError("peak_actuator_torque", "the actuator-demand outputs are for one joint (mr, zv, wv), not mimo");
+    const ActuatorDemand d = actuatorDemand(problem.siso(), springOf(config), *settings.reference);
+    v["peak_actuator_torque"] = d.peak_torque;
+    v["peak_spring_deflection"] = d.peak_spring_deflection;
+    v["peak_motor_speed"] = d.peak_motor_speed;
+  }
+  if (wants({"large_force_bandwidth"})) {
+    if (!settings.large_force) throw ParameterError("large_force", "large_force_bandwidth needs a [large_force] table");
+    if (config.actuator != "sea-physical")
+      throw ParameterError("large_force_bandwidth", "needs actuator = \"sea-physical\" (its motor mass mm), not \"" +
+                                                        config.actuator + "\"");
+    v["large_force_bandwidth"] = largeForceBandwidth(config["mm"], config["ks"], config["bs"],
+                                                     settings.large_force->motor_force_limit,
+                                                     settings.large_force->force_amplitude);
   }
   std::vector<double> result;
   for (const std::string& name : outputs) result.push_back(v.at(name));

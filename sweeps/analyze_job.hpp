@@ -1,9 +1,11 @@
 #pragma once
 // The quantities of `vmc analyze` a sweep can keep, evaluated at one point.
 
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "analysis/realisability/actuator_demand.hpp"
 #include "config/problem_config.hpp"
 
 namespace vmc {
@@ -16,7 +18,29 @@ namespace vmc {
 /// passivity_index (continuous, >= 0 iff passive in frequency; any number of joints; passivity.hpp).
 const std::vector<std::string>& analyzeOutputNames();
 
-/// The requested outputs at this problem; throws ParameterError for an invalid point.
-std::vector<double> evaluateAnalyzeOutputs(const ProblemConfig& config, const std::vector<std::string>& outputs);
+/// The large-force bandwidth's operating point (large_force_bandwidth.hpp).
+struct LargeForceSettings {
+  double force_amplitude = 0.0;    ///< F (N, or N m for a rotary joint)
+  double motor_force_limit = 0.0;  ///< F_sat of the motor (N, or N m), on the spring side of any gearing
+};
+
+/// What the actuator-demand outputs need beyond the problem (a spec's [reference] and [large_force]).
+struct AnalyzeOutputSettings {
+  std::optional<SetPointReference> reference;  ///< enables the peak_* outputs
+  std::optional<LargeForceSettings> large_force;  ///< enables large_force_bandwidth
+};
+
+/// With a reference (one joint; actuator_demand.hpp): peak_actuator_torque (N or N m),
+/// peak_spring_deflection (m or rad; 0 for a rigid actuator), peak_motor_speed (m/s or rad/s).
+const std::vector<std::string>& referenceOutputNames();
+/// With large-force settings (actuator = "sea-physical"): large_force_bandwidth (rad/s).
+const std::vector<std::string>& largeForceOutputNames();
+/// Every output available with these settings.
+std::vector<std::string> analyzeOutputNames(const AnalyzeOutputSettings& settings);
+
+/// The requested outputs at this problem; throws ParameterError for an invalid point (or an output
+/// the problem cannot give, such as a peak torque of several joints).
+std::vector<double> evaluateAnalyzeOutputs(const ProblemConfig& config, const std::vector<std::string>& outputs,
+                                           const AnalyzeOutputSettings& settings = {});
 
 }  // namespace vmc

@@ -19,7 +19,9 @@ bool EvaluationJob::hasOutput(const std::string& name) const {
   return std::find(names.begin(), names.end(), name) != names.end();
 }
 
-bool isEvaluationJobKey(const std::string& key) { return key == "job" || key == "sim" || key == "base"; }
+bool isEvaluationJobKey(const std::string& key) {
+  return key == "job" || key == "sim" || key == "base" || key == "reference" || key == "large_force";
+}
 
 namespace {
 
@@ -40,7 +42,7 @@ std::string exact(const Eigen::MatrixXd& m) {
 
 class AnalyzeJob : public EvaluationJob {
  public:
-  explicit AnalyzeJob(ProblemConfig base) : base_(std::move(base)) {}
+  AnalyzeJob(ProblemConfig base, AnalyzeOutputSettings settings) : base_(std::move(base)), settings_(std::move(settings)) {}
   std::string description() const override { return "vmc analyze"; }
   std::vector<std::pair<std::string, std::string>> record() const override {
     std::vector<std::pair<std::string, std::string>> r = {{"job", description()}, {"base.actuator", base_.actuator}};
@@ -51,6 +53,13 @@ class AnalyzeJob : public EvaluationJob {
                          {"base.mimo.robot_stiffness", exact(m.robot_stiffness)}, {"base.mimo.vm_stiffness", exact(m.vm_stiffness)},
                          {"base.mimo.vm_damping", exact(m.vm_damping)}});
     }
+    if (const auto& ref = settings_.reference)
+      r.insert(r.end(), {{"reference.signal", ref->signal == SetPointReference::Signal::kSine ? "sine" : "step"},
+                         {"reference.amplitude", exact(ref->amplitude)},
+                         {"reference.frequency", exact(ref->frequency_rad_s)}});
+    if (const auto& lf = settings_.large_force)
+      r.insert(r.end(), {{"large_force.force_amplitude", exact(lf->force_amplitude)},
+                         {"large_force.motor_force_limit", exact(lf->motor_force_limit)}});
     return r;
   }
   bool hasParameter(const std::string& name) const override { return base_.values.count(name) > 0; }
@@ -64,16 +73,17 @@ class AnalyzeJob : public EvaluationJob {
       }
     return "";
   }
-  std::vector<std::string> outputNames() const override { return analyzeOutputNames(); }
+  std::vector<std::string> outputNames() const override { return analyzeOutputNames(settings_); }
   std::vector<double> evaluate(const std::vector<std::string>& names, const std::vector<double>& values,
                                const std::vector<std::string>& outputs) const override {
     ProblemConfig c = base_;
     for (size_t i = 0; i < names.size(); ++i) c.values[names[i]] = values[i];
-    return evaluateAnalyzeOutputs(c, outputs);
+    return evaluateAnalyzeOutputs(c, outputs, settings_);
   }
 
  private:
   ProblemConfig base_;
+  AnalyzeOutputSettings settings_;
 };
 
 class SimulationJob : public EvaluationJob {
@@ -149,6 +159,28 @@ ScenarioRunOptions simOptions(const toml::table& sim) {
   return o;
 }
 
+
+/// [reference]: signal = "step" | "sine", amplitude (m or rad), frequency (rad/s, sine only).
+SetPointReference readReference(const toml::table& table) {
+  const TomlTableReader t(table, "[reference] ");
+  t.allowOnly({"signal", "amplitude", "frequency"});
+  SetPointReference r;
+  const std::string signal = t.optionalString("signal", {"step", "sine"}).value_or("step");
+  r.signal = signal == "sine" ? SetPointReference::Signal::kSine : SetPointReference::Signal::kStep;
+  r.amplitude = t.number("amplitude", {0.0, 1e12, true, false, false, "m or rad"});
+  if (r.signal == SetPointReference::Signal::kSine) r.frequency_rad_s = t.number("frequency", {0.0, 1e12, true, false, false, "rad/s"});
+  else if (t.has("frequency")) throw ParameterError(t.field("frequency"), "only a signal = \"sine\" reference has a frequency");
+  return r;
+}
+
+/// [large_force]: force_amplitude and motor_force_limit (N, or N m).
+LargeForceSettings readLargeForce(const toml::table& table) {
+  const TomlTableReader t(table, "[large_force] ");
+  t.allowOnly({"force_amplitude", "motor_force_limit"});
+  return {t.number("force_amplitude", {0.0, 1e12, true, false, false, "N or N m"}),
+          t.number("motor_force_limit", {0.0, 1e12, true, false, false, "N or N m"})};
+}
+
 }  // namespace
 
 std::shared_ptr<const EvaluationJob> loadEvaluationJob(const toml::table& root, const std::string& path) {
@@ -159,8 +191,13 @@ std::shared_ptr<const EvaluationJob> loadEvaluationJob(const toml::table& root, 
     if (t.has("sim")) throw ParameterError("sim", "a [sim] table needs job = \"sim\"");
     ProblemConfig config = ProblemConfig::defaults();
     if (base) config.mergeTable(*base, "[base] ");
-    return std::make_shared<AnalyzeJob>(config);
+    AnalyzeOutputSettings settings;
+    if (const toml::table* ref = t.optionalTable("reference")) settings.reference = readReference(*ref);
+    if (const toml::table* lf = t.optionalTable("large_force")) settings.large_force = readLargeForce(*lf);
+    return std::make_shared<AnalyzeJob>(config, settings);
   }
+  for (const char* key : {"reference", "large_force"})
+    if (t.has(key)) throw ParameterError(key, std::string("a [") + key + "] table is for job = \"analyze\"");
   const toml::table* sim = t.optionalTable("sim");
   if (!sim) throw ParameterError("sim", "job = \"sim\" needs a [sim] table with the scenario (in " + path + ")");
   const Scenario& scenario = findScenario(TomlTableReader(*sim, "[sim] ").string("scenario"));

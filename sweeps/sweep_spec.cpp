@@ -13,6 +13,7 @@
 #include "config/toml_reader.hpp"
 #include "models/parameter_error.hpp"
 #include "sweeps/analyze_job.hpp"
+#include "sweeps/latin_hypercube.hpp"
 
 namespace vmc {
 
@@ -132,19 +133,9 @@ SweepSpec SweepSpec::load(const std::string& path, bool allow_large) {
 std::vector<std::vector<double>> SweepSpec::points() const {
   std::vector<std::vector<double>> pts;
   if (!parameters.empty() && parameters.front().kind == GridKind::LatinHypercube) {
-    // One sample in each of `samples` equal strata per dimension, strata permuted independently.
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<double> u(0.0, 1.0);
-    pts.assign(samples, std::vector<double>(parameters.size()));
-    for (size_t d = 0; d < parameters.size(); ++d) {
-      std::vector<int> strata(samples);
-      std::iota(strata.begin(), strata.end(), 0);
-      std::shuffle(strata.begin(), strata.end(), rng);
-      for (int k = 0; k < samples; ++k) {
-        const double fraction = (strata[k] + u(rng)) / samples;
-        pts[k][d] = parameters[d].from + fraction * (parameters[d].to - parameters[d].from);
-      }
-    }
+    std::vector<double> lo, hi;
+    for (const SweepParameter& p : parameters) lo.push_back(p.from), hi.push_back(p.to);
+    pts = latinHypercube(samples, lo, hi, seed);
     return pts;
   }
   pts.push_back({});

@@ -287,7 +287,12 @@ double frequencyPassivityMargin(const PreparedProblem& pp) {
 }
 
 double passivityMargin(const PreparedProblem& pp) {
-  return std::min(frequencyPassivityMargin(pp), stabilityMargin(pp.actualPoles()));
+  const double frequency = frequencyPassivityMargin(pp), stability = stabilityMargin(pp.actualPoles());
+  // Where both fail the sum, not the min: the normalised frequency margin saturates at -1 over
+  // whole regions of unstable gains (issue 12: COBYLA started there saw a flat -1 and stopped
+  // infeasible), while the stability margin keeps saying how far the poles are. min and sum agree
+  // wherever one term is 0, so the margin stays continuous, and it is >= 0 iff both are.
+  return frequency < 0.0 && stability < 0.0 ? frequency + stability : std::min(frequency, stability);
 }
 
 double passivityMargin(const LinearVmcProblem& p) { return passivityMargin(PreparedProblem(p)); }

@@ -76,7 +76,8 @@ double passivityIndex(const PreparedProblem& p, const std::vector<std::pair<doub
 double frequencyPassivityMargin(const PreparedProblem& p);
 
 /// What an optimiser constrains (>= 0): min(frequencyPassivityMargin, stabilityMargin of the poles
-/// of CL'). The second term is -max Re(p) / max |p| (prepared_problem.hpp): positive while CL' is
+/// of CL'), or their sum where both are negative (the frequency term saturates at -1; the sum keeps
+/// a slope towards stability, and equals the min wherever one term is 0). The second term is -max Re(p) / max |p| (prepared_problem.hpp): positive while CL' is
 /// stable and crossing 0 continuously as a pole crosses the axis, so the margin stays continuous
 /// through the loss of stability instead of jumping. >= 0 iff the port is passive (marginal
 /// stability at 0).
