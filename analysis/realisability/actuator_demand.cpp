@@ -51,8 +51,10 @@ double refinePeak(const StateSpace& sys, int output, double t_k, double dt, doub
   return std::max({sampled_peak, fc, fd});
 }
 
-std::vector<double> stepPeaks(const DemandTransfer& tf) {
-  const StateSpace sys = StateSpace::fromCommonDenominator({tf.torque, tf.deflection, tf.motor_speed}, tf.den);
+/// max_t |y(t)| of the step response of num / den.
+double stepPeak(const Polynomial& num, const Polynomial& den) {
+  if (num.degree() < 0 || (num.degree() == 0 && num[0] == 0.0)) return 0.0;
+  const StateSpace sys = StateSpace::fromCommonDenominator({num}, den);
   const std::vector<Complex> poles = sys.poles();
   // Ten of the slowest decay times (lightly damped poles count as decaying at 1 % of |p|), sampled
   // at a quarter of the fastest pole's time constant, at most 200 000 samples.
@@ -64,7 +66,7 @@ std::vector<double> stepPeaks(const DemandTransfer& tf) {
   const int outputs = sys.outputs();
   std::vector<double> peaks(outputs, 0.0);
   for (int i = 0; i < outputs; ++i) peaks[i] = std::abs(sys.D(i, 0));  // the value at t = 0+
-  if (poles.empty() || !(slowest > 0.0)) return peaks;
+  if (poles.empty() || !(slowest > 0.0)) return peaks[0];
   const double t_end = 10.0 / slowest;
   const int samples = static_cast<int>(std::clamp(std::ceil(t_end * fastest * 4.0), 200.0, 200000.0));
   const double dt = t_end / (samples - 1);
@@ -85,7 +87,7 @@ std::vector<double> stepPeaks(const DemandTransfer& tf) {
   }
   for (int i = 0; i < outputs; ++i)
     if (at[i] > 0) peaks[i] = refinePeak(sys, i, at[i] * dt, dt, peaks[i]);
-  return peaks;
+  return peaks[0];
 }
 
 }  // namespace
@@ -102,7 +104,7 @@ ActuatorDemand actuatorDemand(const SisoPolynomials& poly, const std::optional<S
     const Complex den = tf.den(jw);
     peaks = {std::abs(tf.torque(jw) / den), std::abs(tf.deflection(jw) / den), std::abs(tf.motor_speed(jw) / den)};
   } else {
-    peaks = stepPeaks(tf);
+    peaks = {stepPeak(tf.torque, tf.den), stepPeak(tf.deflection, tf.den), stepPeak(tf.motor_speed, tf.den)};
   }
   return {a * peaks[0], a * peaks[1], a * peaks[2]};
 }

@@ -9,6 +9,7 @@
 #include "analysis/realisability/small_gain.hpp"
 #include "models/linear/chapter8.hpp"
 #include "models/parameter_error.hpp"
+#include "config/problem_config.hpp"
 #include "sweeps/tuning.hpp"
 
 namespace vmc {
@@ -90,6 +91,137 @@ TEST(Tune, SpecErrorsNameTheKey) {
             std::string::npos);
   EXPECT_NE(error("maximize = \"wv\"\n[[variable]]\nname = \"wv\"\nfrom = 1.0\nto = 60.0\nstart = 90.0\n").find("start"),
             std::string::npos);
+}
+
+}  // namespace
+}  // namespace vmc
+
+namespace vmc {
+namespace {
+
+std::string writeSpec(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+// Issue 12's case: an SEA joint (sea-physical, ks = 300, mm = 0.05, mr = 0.2), maximise wv over
+// [1, 200] with zv free in [0.1, 2] subject to passivity_margin >= 0.
+const std::string kIssueCase = R"(algorithm = "cobyla"
+maximize = "wv"
+[base]
+actuator = "sea-physical"
+ks = 300.0
+mm = 0.05
+mr = 0.2
+[[variable]]
+name = "wv"
+from = 1.0
+to = 200.0
+start = 53.0
+[[variable]]
+name = "zv"
+from = 0.1
+to = 2.0
+start = 0.7
+[[constraint]]
+output = "passivity_margin"
+min = 0.0
+)";
+
+/// The exact pass/fail test (passive by the frequency test and CL' stable), not the tuner's margin.
+bool issueCasePasses(double wv, double zv) {
+  ProblemConfig c = ProblemConfig::defaults();
+  c.actuator = "sea-physical";
+  c.values["ks"] = 300.0, c.values["mm"] = 0.05, c.values["mr"] = 0.2, c.values["wv"] = wv, c.values["zv"] = zv;
+  return passivityTest(c.build(), HUGE_VAL).pass;
+}
+
+/// The grid reference: for each zv of a grid, the largest passing wv (a 100-point wv grid, then
+/// bisection at the last pass/fail transition); the best over zv.
+std::pair<double, double> gridOptimum() {
+  std::pair<double, double> best{0.0, 0.0};
+  for (int i = 0; i <= 10; ++i) {
+    const double zv = 0.1 + (2.0 - 0.1) * i / 10.0;
+    double lo = 0.0, hi = 0.0;
+    for (int k = 0; k <= 100; ++k) {
+      const double wv = 1.0 + (200.0 - 1.0) * k / 100.0;
+      if (issueCasePasses(wv, zv)) lo = wv, hi = k < 100 ? 1.0 + (200.0 - 1.0) * (k + 1) / 100.0 : wv;
+    }
+    if (lo == 0.0) continue;
+    while (hi - lo > 1e-10 * hi) {
+      const double mid = 0.5 * (lo + hi);
+      (issueCasePasses(mid, zv) ? lo : hi) = mid;
+    }
+    if (lo > best.first) best = {lo, zv};
+  }
+  return best;
+}
+
+TEST(Tune, IssueCaseFindsTheGridVerifiedOptimum) {
+  const auto [reference_wv, reference_zv] = gridOptimum();
+  EXPECT_GT(reference_wv, 90.0);  // the issue's grid: about 99.9 at zv = 2, twice COBYLA's 53
+  const TuneResult r = tune(TuneSpec::load(writeSpec("issue12.toml", kIssueCase)), 2);
+  EXPECT_NEAR(r.best.params[0], reference_wv, 1e-3 * reference_wv);
+  EXPECT_NEAR(r.best.params[1], reference_zv, 1e-9);
+  EXPECT_TRUE(r.best.feasible);
+  ASSERT_EQ(r.starts.size(), 8u);  // the default
+  for (const TuneStart& s : r.starts) EXPECT_FALSE(s.stop_reason.empty());
+  EXPECT_TRUE(r.verification.verified) << r.verification.summary;
+  std::vector<std::string> active;
+  for (const TuneActive& a : r.active) active.push_back(a.name);
+  EXPECT_NE(std::find(active.begin(), active.end(), "passivity_margin >= 0"), active.end());
+  EXPECT_NE(std::find(active.begin(), active.end(), "zv <= 2 (upper bound)"), active.end());
+  EXPECT_LE(r.spread_min, r.spread_max);
+  EXPECT_GE(r.starts_at_best, 1);
+}
+
+TEST(Tune, PolishRescuesAnOptimiserThatStoppedWhereNothingBinds) {
+  // One start, three COBYLA evaluations: it stops near its start, where nothing binds.
+  std::string text = kIssueCase;
+  text.replace(0, 0, "starts = 1\nmax_evaluations = 3\n");
+  const TuneResult r = tune(TuneSpec::load(writeSpec("issue12-short.toml", text)), 1);
+  EXPECT_LT(r.verification.objective_before, 60.0);
+  EXPECT_EQ(r.stop_reasons.at(0), "max_evaluations reached");
+  const auto [reference_wv, reference_zv] = gridOptimum();
+  EXPECT_NEAR(r.best.params[0], reference_wv, 1e-3 * reference_wv);
+  EXPECT_TRUE(r.verification.verified) << r.verification.summary;
+  EXPECT_FALSE(r.active.empty());
+  // Without the polish the same run reports its unfinished point, unverified.
+  text.replace(0, 0, "polish = false\n");
+  const TuneResult raw = tune(TuneSpec::load(writeSpec("issue12-raw.toml", text)), 1);
+  EXPECT_FALSE(raw.verification.performed);
+  EXPECT_LT(raw.best.params[0], 60.0);
+}
+
+TEST(Tune, HistoryHasEveryEvaluationWithItsStart) {
+  const TuneResult r = tune(TuneSpec::load(writeSpec("issue12.toml", kIssueCase)), 2);
+  EXPECT_EQ(r.evaluations_log.size(), static_cast<size_t>(r.evaluations + r.verification.evaluations));
+  std::vector<int> per_start(r.starts.size() + 1, 0);
+  for (const TuneEvaluation& e : r.evaluations_log) {
+    ASSERT_GE(e.start, 0);
+    ASSERT_LE(e.start, static_cast<int>(r.starts.size()));
+    ++per_start[e.start];
+    EXPECT_EQ(e.point.constraint_values.size(), 1u);
+    EXPECT_EQ(e.point.feasible, e.point.constraint_values[0] >= 0.0);
+  }
+  EXPECT_EQ(per_start[0], r.verification.evaluations);
+  for (size_t k = 0; k < r.starts.size(); ++k) {
+    EXPECT_EQ(per_start[k + 1], r.starts[k].evaluations);
+    EXPECT_EQ(r.starts[k].best_so_far.size(), static_cast<size_t>(r.starts[k].evaluations));
+  }
+}
+
+TEST(Tune, KneeTorqueLimitBindsInTheShippedSpec) {
+  const TuneResult r = tune(TuneSpec::load(kSpecs + "tune-knee-18nm.toml"), 2);
+  ASSERT_TRUE(r.best.feasible);
+  EXPECT_TRUE(r.verification.verified) << r.verification.summary;
+  EXPECT_NEAR(r.best.constraint_values[2], 18.0, 1e-6);  // peak_actuator_torque <= 18 N m binds
+  // Just above the result the torque limit fails: the answer is on its boundary, not short of it.
+  const TuneSpec spec = TuneSpec::load(kSpecs + "tune-knee-18nm.toml");
+  const std::vector<double> above =
+      spec.job->evaluate({"wv", "zv"}, {r.best.params[0] * (1.0 + 1e-6), r.best.params[1]}, {"peak_actuator_torque"});
+  EXPECT_GT(above[0], 18.0);
 }
 
 }  // namespace
