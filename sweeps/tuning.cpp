@@ -56,6 +56,13 @@ TuneConstraint readConstraint(const toml::table& table, size_t index, const Eval
   t.allowOnly({"output", "min", "max"});
   TuneConstraint c;
   c.output = t.string("output");
+  const auto among = [&c](const std::vector<std::string>& names) {
+    return std::find(names.begin(), names.end(), c.output) != names.end();
+  };
+  if (!job.hasOutput(c.output) && among(referenceOutputNames()))
+    throw ParameterError(t.field("output"), "'" + c.output + "' needs a [reference] table (signal, amplitude)");
+  if (!job.hasOutput(c.output) && among(largeForceOutputNames()))
+    throw ParameterError(t.field("output"), "'" + c.output + "' needs a [large_force] table (force_amplitude, motor_force_limit)");
   if (!job.hasOutput(c.output))
     throw ParameterError(t.field("output"), "unknown output '" + c.output + "' of " + job.description());
   if (t.has("min") == t.has("max")) throw ParameterError(t.field("min"), "give exactly one of min or max");
@@ -340,8 +347,9 @@ TuneVerification verifyAndPolish(const TuneSpec& spec, const Evaluator& evaluato
   std::ostringstream s;
   s << std::setprecision(10);
   if (problem.objective_variable >= 0)
-    s << "moved " << spec.maximize_variable << " along the objective from " << v.objective_before << " to " << r.best.objective
-      << " until " << activeList(r.active) << " became active (bisection to 1e-9 relative); ";
+    s << "moved " << spec.maximize_variable << " along the objective" << (p.best.objective > v.objective_before ? "" : " (no further)")
+      << " from " << v.objective_before << " to " << r.best.objective << " where " << activeList(r.active)
+      << (r.active.size() == 1 ? " is" : " are") << " active (bisection to 1e-9 relative); ";
   if (p.probes.empty()) s << "no other variable to probe";
   else {
     s << (p.verified ? "no feasible improving direction: " : "NOT verified (polish_evaluations exhausted): ");

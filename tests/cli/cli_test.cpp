@@ -268,10 +268,27 @@ TEST(TuneCommand, JsonContract) {
   EXPECT_DOUBLE_EQ(j["start"]["params"]["wv"].get<double>(), 5.0);
   ASSERT_FALSE(j["history"].empty());
   EXPECT_EQ(j["history"][0].size(), 2u);
+  // Issue 12: why each start stopped and overall, what binds, the spread, what was verified.
+  EXPECT_EQ(j["stop_reasons"].size(), static_cast<size_t>(j["starts"].get<int>()));
+  EXPECT_NE(j["stop_reason"].get<std::string>().find("verified"), std::string::npos) << j["stop_reason"];
+  ASSERT_EQ(j["active"].size(), 1u);
+  EXPECT_EQ(j["active"][0]["name"], "small_gain_margin >= 1");
+  EXPECT_EQ(j["active"][0]["kind"], "constraint");
+  EXPECT_TRUE(j["verification"]["verified"].get<bool>());
+  EXPECT_LE(j["spread"]["min"].get<double>(), j["spread"]["max"].get<double>());
+  EXPECT_EQ(j["per_start"].size(), j["stop_reasons"].size());
   const fs::path out = scratch("tune");
   ASSERT_EQ(vmc(std::string("tune ") + VMC_SOURCE_DIR + "/configs/tune-wv-passive.toml --out " + out.string()).exit_code, 0);
   EXPECT_GT(fs::file_size(out / "convergence.png"), 0u);
-  EXPECT_GT(fs::file_size(out / "history.csv"), 0u);
+  // Every evaluation, with its start (0: the polish), its constraint values and feasibility.
+  std::ifstream history(out / "history.csv");
+  std::string header;
+  std::getline(history, header);
+  EXPECT_EQ(header, "evaluation,start,wv,objective,passivity_margin,cl_max_re,feasible,best_feasible_objective");
+  int rows = 0;
+  for (std::string line; std::getline(history, line);) ++rows;
+  const nlohmann::json recorded = nlohmann::json::parse(std::ifstream(out / "tune.json"));
+  EXPECT_EQ(rows, recorded["evaluations"].get<int>() + recorded["verification"]["evaluations"].get<int>());
   fs::remove_all(out);
 }
 

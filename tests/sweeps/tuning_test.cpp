@@ -91,6 +91,15 @@ TEST(Tune, SpecErrorsNameTheKey) {
             std::string::npos);
   EXPECT_NE(error("maximize = \"wv\"\n[[variable]]\nname = \"wv\"\nfrom = 1.0\nto = 60.0\nstart = 90.0\n").find("start"),
             std::string::npos);
+  // Issue 12's outputs name the table they need, and the tables name their keys.
+  EXPECT_NE(error("maximize = \"wv\"\n" + var + "[[constraint]]\noutput = \"peak_actuator_torque\"\nmax = 1.0\n")
+                .find("[reference]"),
+            std::string::npos);
+  EXPECT_NE(error("maximize = \"wv\"\n[reference]\nsignal = \"ramp\"\namplitude = 1.0\n" + var).find("[reference] signal"),
+            std::string::npos);
+  EXPECT_NE(error("maximize = \"wv\"\n[reference]\nsignal = \"sine\"\namplitude = 1.0\n" + var).find("[reference] frequency"),
+            std::string::npos);
+  EXPECT_NE(error("maximize = \"wv\"\npolish = 1\n" + var).find("polish"), std::string::npos);
 }
 
 }  // namespace
