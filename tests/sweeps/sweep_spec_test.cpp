@@ -8,15 +8,10 @@
 #include "models/parameter_error.hpp"
 #include "sweeps/analyze_job.hpp"
 #include "sweeps/sweep_spec.hpp"
+#include "temp_spec.hpp"
 
 namespace vmc {
 namespace {
-
-std::string writeSpec(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + "/" + name;
-  std::ofstream(path) << text;
-  return path;
-}
 
 TEST(SweepSpec, CartesianProductFirstParameterOutermost) {
   const SweepSpec s = SweepSpec::load(writeSpec("grid.toml",

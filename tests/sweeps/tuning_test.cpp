@@ -11,6 +11,7 @@
 #include "models/parameter_error.hpp"
 #include "config/problem_config.hpp"
 #include "sweeps/tuning.hpp"
+#include "temp_spec.hpp"
 
 namespace vmc {
 namespace {
@@ -107,12 +108,6 @@ TEST(Tune, SpecErrorsNameTheKey) {
 
 namespace vmc {
 namespace {
-
-std::string writeSpec(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + "/" + name;
-  std::ofstream(path) << text;
-  return path;
-}
 
 // Issue 12's case: an SEA joint (sea-physical, ks = 300, mm = 0.05, mr = 0.2), maximise wv over
 // [1, 200] with zv free in [0.1, 2] subject to passivity_margin >= 0.
