@@ -59,6 +59,7 @@ add_library(vmc_analysis
   analysis/realisability/realisability_report.cpp
   analysis/realisability/actuator_demand.cpp
   analysis/realisability/large_force_bandwidth.cpp
+  analysis/realisability/implementation_spread.cpp
   analysis/loci/parameter_locus.cpp
   models/actuators/actuator.cpp
   models/linear/linear_vmc_problem.cpp

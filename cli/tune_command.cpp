@@ -62,6 +62,12 @@ nlohmann::json startsJson(const TuneSpec& spec, const TuneResult& r) {
   return starts;
 }
 
+std::string numberText(double x) {
+  std::ostringstream s;
+  s << std::setprecision(10) << x;
+  return s.str();
+}
+
 std::string objectiveName(const TuneSpec& spec) {
   return spec.maximize_variable.empty() ? "minimize " + spec.minimize_output : "maximize " + spec.maximize_variable;
 }
@@ -149,6 +155,8 @@ int TuneCommand::run() {
          << r.evaluations << " evaluations + " << v.evaluations << " to polish): " << objectiveName(spec) << "\n";
     for (size_t i = 0; i < spec.variables.size(); ++i)
       text << "  " << spec.variables[i].name << ": start " << r.start.params[i] << " -> best " << r.best.params[i] << "\n";
+    if (!spec.minimize_output.empty())
+      text << "  " << spec.minimize_output << ": start " << r.start.objective << " -> best " << r.best.objective << "\n";
     for (size_t i = 0; i < spec.constraints.size(); ++i)
       text << "  " << spec.constraints[i].output << (spec.constraints[i].is_minimum ? " >= " : " <= ")
            << spec.constraints[i].bound << ": start " << r.start.constraint_values[i] << ", best "
@@ -156,7 +164,7 @@ int TuneCommand::run() {
     text << "  stop reason: " << r.stop_reason << "\n";
     for (size_t k = 0; k < r.starts.size(); ++k)
       text << "    start " << k + 1 << ": " << r.starts[k].stop_reason << ", "
-           << (r.starts[k].found ? "local optimum " + std::to_string(r.starts[k].best.objective) : std::string("no feasible point"))
+           << (r.starts[k].found ? "local optimum " + numberText(r.starts[k].best.objective) : std::string("no feasible point"))
            << " (" << r.starts[k].evaluations << " evaluations)\n";
     text << "  spread of the local optima: " << r.spread_min << " to " << r.spread_max << " (" << r.starts_at_best << " of "
          << r.starts.size() << " starts within 1e-6 of the best)\n";

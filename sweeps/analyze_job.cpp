@@ -6,6 +6,7 @@
 
 #include "analysis/realisability/actuator_demand.hpp"
 #include "analysis/realisability/closed_loop.hpp"
+#include "analysis/realisability/implementation_spread.hpp"
 #include "analysis/realisability/large_force_bandwidth.hpp"
 #include "analysis/realisability/passivity.hpp"
 #include "analysis/realisability/prepared_problem.hpp"
@@ -33,6 +34,16 @@ const std::vector<std::string>& largeForceOutputNames() {
   return names;
 }
 
+const std::vector<std::string>& implementationParameterNames() {
+  static const std::vector<std::string> names = {"vm_k_scale", "vm_b_scale"};
+  return names;
+}
+
+const std::vector<std::string>& implementationOutputNames() {
+  static const std::vector<std::string> names = {"d_cl_desired"};
+  return names;
+}
+
 std::vector<std::string> analyzeOutputNames(const AnalyzeOutputSettings& settings) {
   std::vector<std::string> names = analyzeOutputNames();
   if (settings.reference) names.insert(names.end(), referenceOutputNames().begin(), referenceOutputNames().end());
@@ -53,7 +64,13 @@ std::optional<SeaSpring> springOf(const ProblemConfig& config) {
 
 std::vector<double> evaluateAnalyzeOutputs(const ProblemConfig& config, const std::vector<std::string>& outputs,
                                            const AnalyzeOutputSettings& settings) {
-  const PreparedProblem problem(config.build());  // roots and realisations once for every output
+  const LinearVmcProblem desired = config.build();
+  LinearVmcProblem implemented = desired;
+  if (settings.vm_k_scale != 1.0 || settings.vm_b_scale != 1.0) {
+    implemented.virtual_model = scaledVirtualModel(desired.virtual_model, settings.vm_k_scale, settings.vm_b_scale);
+    implemented.validate();
+  }
+  const PreparedProblem problem(implemented);  // roots and realisations once for every output
   const auto wants = [&outputs](std::initializer_list<const char*> names) {
     for (const char* n : names)
       if (std::find(outputs.begin(), outputs.end(), n) != outputs.end()) return true;
@@ -100,6 +117,7 @@ std::vector<double> evaluateAnalyzeOutputs(const ProblemConfig& config, const st
                                                      settings.large_force->motor_force_limit,
                                                      settings.large_force->force_amplitude);
   }
+  if (wants({"d_cl_desired"})) v["d_cl_desired"] = desiredClosedLoopSpread(desired, implemented.virtual_model, config["wb"]);
   std::vector<double> result;
   for (const std::string& name : outputs) result.push_back(v.at(name));
   return result;

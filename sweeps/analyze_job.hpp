@@ -28,7 +28,16 @@ struct LargeForceSettings {
 struct AnalyzeOutputSettings {
   std::optional<SetPointReference> reference;  ///< enables the peak_* outputs
   std::optional<LargeForceSettings> large_force;  ///< enables large_force_bandwidth
+  /// The implemented virtual model is the desired one with K_v and B_v scaled by these (section
+  /// 6.3's conjecture, implementation_spread.hpp): every output is of the implemented system, and
+  /// d_cl_desired compares its CL' with the desired CL. Tunable as variables vm_k_scale, vm_b_scale.
+  double vm_k_scale = 1.0, vm_b_scale = 1.0;
 };
+
+/// Variables of an analyze job that are not problem keys: vm_k_scale, vm_b_scale.
+const std::vector<std::string>& implementationParameterNames();
+/// An output asked for by name only (not in the default list): d_cl_desired (m/N).
+const std::vector<std::string>& implementationOutputNames();
 
 /// With a reference (one joint; actuator_demand.hpp): peak_actuator_torque (N or N m),
 /// peak_spring_deflection (m or rad; 0 for a rigid actuator), peak_motor_speed (m/s or rad/s).

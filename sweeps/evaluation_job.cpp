@@ -62,7 +62,13 @@ class AnalyzeJob : public EvaluationJob {
                          {"large_force.motor_force_limit", exact(lf->motor_force_limit)}});
     return r;
   }
-  bool hasParameter(const std::string& name) const override { return base_.values.count(name) > 0; }
+  bool hasParameter(const std::string& name) const override {
+    return base_.values.count(name) > 0 || isImplementationParameter(name);
+  }
+  bool hasOutput(const std::string& name) const override {
+    const std::vector<std::string>& extra = implementationOutputNames();
+    return EvaluationJob::hasOutput(name) || std::find(extra.begin(), extra.end(), name) != extra.end();
+  }
   std::string parameterUnit(const std::string& name) const override {
     // The unit is the last parenthesised group of the flag's description, e.g. "(rad/s)".
     for (const ScalarParameter& p : scalarParameters())
@@ -77,11 +83,21 @@ class AnalyzeJob : public EvaluationJob {
   std::vector<double> evaluate(const std::vector<std::string>& names, const std::vector<double>& values,
                                const std::vector<std::string>& outputs) const override {
     ProblemConfig c = base_;
-    for (size_t i = 0; i < names.size(); ++i) c.values[names[i]] = values[i];
-    return evaluateAnalyzeOutputs(c, outputs, settings_);
+    AnalyzeOutputSettings settings = settings_;
+    for (size_t i = 0; i < names.size(); ++i) {
+      if (names[i] == "vm_k_scale") settings.vm_k_scale = values[i];
+      else if (names[i] == "vm_b_scale") settings.vm_b_scale = values[i];
+      else c.values[names[i]] = values[i];
+    }
+    return evaluateAnalyzeOutputs(c, outputs, settings);
   }
 
  private:
+  static bool isImplementationParameter(const std::string& name) {
+    const std::vector<std::string>& names = implementationParameterNames();
+    return std::find(names.begin(), names.end(), name) != names.end();
+  }
+
   ProblemConfig base_;
   AnalyzeOutputSettings settings_;
 };

@@ -33,7 +33,8 @@ class EvaluationJob {
   /// The unit of a parameter ("m", "N s/m"; "" when unknown or dimensionless), for axis labels.
   virtual std::string parameterUnit(const std::string& name) const = 0;
   virtual std::vector<std::string> outputNames() const = 0;     ///< every output it can give
-  bool hasOutput(const std::string& name) const;
+  /// An output of outputNames(), or one a job gives only when asked by name.
+  virtual bool hasOutput(const std::string& name) const;
   /// What the job computes from, as (key, value) pairs in a fixed order: the base problem or the
   /// scenario and its options, every number exact (%.17g). A sweep journal records it so that
   /// --resume can refuse, naming the key, rows computed by another job.

@@ -1,5 +1,6 @@
 // vmc tune on the chapter-8 example against bisection references computed here.
 
+#include <complex>
 #include <fstream>
 
 #include <gtest/gtest.h>
@@ -7,6 +8,7 @@
 #include "analysis/loci/parameter_locus.hpp"
 #include "analysis/realisability/passivity.hpp"
 #include "analysis/realisability/small_gain.hpp"
+#include "analysis/realisability/spreads.hpp"
 #include "models/linear/chapter8.hpp"
 #include "models/parameter_error.hpp"
 #include "config/problem_config.hpp"
@@ -226,6 +228,45 @@ TEST(Tune, KneeTorqueLimitBindsInTheShippedSpec) {
   const std::vector<double> above =
       spec.job->evaluate({"wv", "zv"}, {r.best.params[0] * (1.0 + 1e-6), r.best.params[1]}, {"peak_actuator_torque"});
   EXPECT_GT(above[0], 18.0);
+}
+
+}  // namespace
+}  // namespace vmc
+
+namespace vmc {
+namespace {
+
+/// max over a dense log grid below w_b of ||CL_d| - |CL'_i|| for the chapter-8 joint, by direct
+/// complex arithmetic on the formulas (independent of the analysis's search and polynomials).
+double bruteForceSpread(double k_scale, double b_scale) {
+  const Chapter8Parameters c;
+  const double kv = c.mr * c.wv * c.wv, bv = 2.0 * c.zv * c.wv * c.mr, wb = 10.0;
+  double worst = 0.0;
+  for (int i = 0; i <= 20000; ++i) {
+    const double w = wb * std::pow(10.0, -4.0 * (1.0 - i / 20000.0));
+    const std::complex<double> s(0.0, w), den = s * s + 2.0 * c.zn * c.wn * s + c.wn * c.wn;
+    const std::complex<double> g = (2.0 * c.zn * c.wn * s + c.wn * c.wn) / den, z = -c.ks * s * s / den;
+    const std::complex<double> cl = 1.0 / (c.mr * s * s + kv + bv * s);
+    const std::complex<double> cl_impl = 1.0 / (c.mr * s * s + g * (k_scale * kv + b_scale * bv * s) - z);
+    worst = std::max(worst, std::abs(std::abs(cl) - std::abs(cl_impl)));
+  }
+  return worst;
+}
+
+TEST(Tune, Section63ConjectureAgainstTheDirectImplementation) {
+  const TuneResult r = tune(TuneSpec::load(kSpecs + "tune-conjecture-6-3.toml"), 2);
+  ASSERT_TRUE(r.best.feasible);
+  // The start (1, 1) is the direct implementation: its d_cl_desired is the analysis's d_cl.
+  EXPECT_NEAR(r.start.objective, performanceSpreads(atWv(5.0), 10.0).d_cl, 1e-12);
+  EXPECT_NEAR(r.start.objective, bruteForceSpread(1.0, 1.0), 1e-3 * r.start.objective);
+  // Whatever the tuner claims, an independent grid must confirm it, and the tuned model must be
+  // passive and stable by the exact test.
+  const double k = r.best.params[0], b = r.best.params[1];
+  EXPECT_NEAR(r.best.objective, bruteForceSpread(k, b), 1e-3 * r.best.objective);
+  LinearVmcProblem tuned = atWv(5.0);
+  tuned.virtual_model.stiffness *= k, tuned.virtual_model.damping *= b;
+  EXPECT_TRUE(passivityTest(tuned, HUGE_VAL).pass);
+  EXPECT_LE(r.best.objective, r.start.objective);
 }
 
 }  // namespace
