@@ -25,7 +25,11 @@ TuneCommand::TuneCommand(CLI::App& parent) {
       "tune",
       std::string("Tune virtual gains with NLopt (cobyla, isres, auglag): maximise a parameter or minimise an output of "
       "vmc analyze subject to requirements such as small_gain_margin >= 1 or passivity_margin >= 0 (a TOML spec, "
-      "see configs/tune-*.toml). Multi-start on worker threads, fixed seeds. Limits: starts in [1, ") +
+      "see configs/tune-*.toml). 8 starts by default (the given start + a seeded Latin hypercube) on worker "
+      "threads; then the best point is verified and polished (moved along the objective until a constraint or bound "
+      "is active, and probed for feasible improving directions; polish = false skips it). Prints each start's stop "
+      "reason, the spread of local optima, what is active and what was verified; --out adds history.csv (every "
+      "evaluation) and the convergence of each start. Limits: starts in [1, ") +
       std::to_string(kMaxTuneStarts) + "], max_evaluations >= 1 with starts x max_evaluations <= " +
       std::to_string(kMaxTuneEvaluations) + ", seed in [0, 4294967295], xtol_rel in (0, 1].");
   app_->add_option("spec", spec_path_, "tune spec (TOML)")->required()->check(CLI::ExistingFile);

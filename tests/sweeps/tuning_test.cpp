@@ -12,6 +12,7 @@
 #include "models/linear/chapter8.hpp"
 #include "models/parameter_error.hpp"
 #include "config/problem_config.hpp"
+#include "sweeps/analyze_job.hpp"
 #include "sweeps/tuning.hpp"
 #include "temp_spec.hpp"
 
@@ -267,6 +268,39 @@ TEST(Tune, Section63ConjectureAgainstTheDirectImplementation) {
   tuned.virtual_model.stiffness *= k, tuned.virtual_model.damping *= b;
   EXPECT_TRUE(passivityTest(tuned, HUGE_VAL).pass);
   EXPECT_LE(r.best.objective, r.start.objective);
+}
+
+}  // namespace
+}  // namespace vmc
+
+namespace vmc {
+namespace {
+
+double issueCaseOutput(const std::string& output, double wv, double zv) {
+  ProblemConfig c = ProblemConfig::defaults();
+  c.actuator = "sea-physical";
+  c.values["ks"] = 300.0, c.values["mm"] = 0.05, c.values["mr"] = 0.2, c.values["wv"] = wv, c.values["zv"] = zv;
+  return evaluateAnalyzeOutputs(c, {output})[0];
+}
+
+TEST(Tune, PassivityMarginKeepsASlopeAmongUnstableGains) {
+  // Where CL' is unstable the frequency margin saturates at -1; the margin must still say which
+  // way stability lies (it used to be -1 all over, and starts there never left).
+  double previous = -HUGE_VAL;
+  for (double wv : {200.0, 180.0, 160.0, 140.0, 120.0}) {
+    ASSERT_GT(issueCaseOutput("cl_max_re", wv, 0.7), 0.0);
+    const double m = issueCaseOutput("passivity_margin", wv, 0.7);
+    EXPECT_LT(m, 0.0);
+    EXPECT_GT(m, previous) << "wv = " << wv;  // rising towards the stable gains
+    previous = m;
+  }
+  // Continuous where a pole crosses the axis (zv = 2, between wv = 100 and 120).
+  double lo = 100.0, hi = 120.0;
+  while (hi - lo > 1e-10 * hi) {
+    const double mid = 0.5 * (lo + hi);
+    (issueCaseOutput("cl_max_re", mid, 2.0) < 0.0 ? lo : hi) = mid;
+  }
+  EXPECT_NEAR(issueCaseOutput("passivity_margin", lo, 2.0), issueCaseOutput("passivity_margin", hi, 2.0), 1e-6);
 }
 
 }  // namespace
