@@ -36,8 +36,10 @@ add_library(vmc_io
   io/file_lock.cpp
   io/output_directory.cpp
   io/output_path.cpp
+  io/toml_writer.cpp
 )
 target_include_directories(vmc_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(vmc_io PUBLIC Eigen3::Eigen)
 
 # Linear-systems core and the chapter 6-8 realisability analysis.
 add_library(vmc_analysis

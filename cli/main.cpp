@@ -7,6 +7,7 @@
 #include "cli/analyze_command.hpp"
 #include "cli/forces_dual_leg_command.hpp"
 #include "cli/forces_trot_support_command.hpp"
+#include "cli/linearize_command.hpp"
 #include "cli/locus_command.hpp"
 #include "cli/report_command.hpp"
 #include "cli/saturation_command.hpp"
@@ -49,6 +50,7 @@ int run(int argc, char** argv) {
   std::vector<std::unique_ptr<vmc::cli::Command>> commands;
   commands.push_back(std::make_unique<vmc::cli::AnalyzeCommand>(app));
   commands.push_back(std::make_unique<vmc::cli::LocusCommand>(app));
+  commands.push_back(std::make_unique<vmc::cli::LinearizeCommand>(app));
   CLI::App* forces = app.add_subcommand(
       "forces", "Virtual forces to joint torques for the worked mechanisms (thesis ch. 2-3, Zhang 2016)");
   forces->require_subcommand(1);

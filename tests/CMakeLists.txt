@@ -28,6 +28,13 @@ target_compile_definitions(vmc_cli_tests PRIVATE VMC_BINARY="$<TARGET_FILE:vmc>"
 add_dependencies(vmc_cli_tests vmc)
 gtest_discover_tests(vmc_cli_tests DISCOVERY_TIMEOUT 60)
 
+# vmc linearize (issue 13 part 2) and vmc validate (issue 12 part 3) end to end.
+add_executable(vmc_linearize_cli_tests cli/linearize_cli_test.cpp)
+target_link_libraries(vmc_linearize_cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(vmc_linearize_cli_tests PRIVATE VMC_BINARY="$<TARGET_FILE:vmc>" VMC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(vmc_linearize_cli_tests vmc)
+gtest_discover_tests(vmc_linearize_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
 add_executable(vmc_sim_cli_tests cli/sim_cli_test.cpp)
 target_link_libraries(vmc_sim_cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(vmc_sim_cli_tests PRIVATE VMC_BINARY="$<TARGET_FILE:vmc>" VMC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

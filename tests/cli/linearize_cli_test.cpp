@@ -1,0 +1,87 @@
+// `vmc linearize` end to end: the TOML it writes is a problem `vmc analyze --config` accepts, its
+// JSON carries the matrices, and bad input is one line, exit 2, nothing written.
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "cli_support.hpp"
+
+namespace {
+
+using cli_test::vmc;
+namespace fs = std::filesystem;
+
+std::string readAll(const fs::path& p) {
+  std::ifstream f(p);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+TEST(LinearizeCli, WritesAProblemThatAnalyzeReads) {
+  const fs::path dir = cli_test::scratch("linearize");
+  fs::create_directories(dir);
+  const fs::path toml = dir / "arm.toml";
+  const auto lin = vmc("linearize double_pendulum --pose=0.3,0.9 --kv 50,20 --bv 5,2 --out " + toml.string());
+  ASSERT_EQ(lin.exit_code, 0) << lin.err;
+  ASSERT_TRUE(fs::exists(toml));
+  const auto analyze = vmc("analyze --config " + toml.string() + " --actuator sea --ks 300 --wn 60 --json");
+  ASSERT_EQ(analyze.exit_code, 0) << analyze.err;
+  const nlohmann::json j = nlohmann::json::parse(analyze.out);
+  EXPECT_TRUE(j.contains("small_gain")) << analyze.out;
+  // Same matrices in the JSON as in the TOML (17 digits: analyze reads back the same doubles).
+  const auto json = vmc("linearize double_pendulum --pose=0.3,0.9 --json");
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  const nlohmann::json m = nlohmann::json::parse(json.out);
+  EXPECT_NEAR(m["robot_mass"][1][1].get<double>(), 1.0 / 12.0 + 0.25, 1e-12);
+  EXPECT_NEAR(m["robot_stiffness"][0][1].get<double>(), 0.5 * 9.81 * std::cos(1.2), 1e-6);
+  EXPECT_EQ(m["units"], "kg m^2, N m s/rad, N m/rad");
+  EXPECT_LT(m["stiffness_asymmetry_relative"].get<double>(), 1e-6);
+  // A second run replaces its own file; a file it did not write is left alone.
+  EXPECT_EQ(vmc("linearize double_pendulum --out " + toml.string()).exit_code, 0);
+  const fs::path mine = dir / "mine.toml";
+  std::ofstream(mine) << "ks = 1.0\n";
+  const auto refused = vmc("linearize double_pendulum --out " + mine.string());
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("was not written by vmc linearize"), std::string::npos) << refused.err;
+  EXPECT_EQ(readAll(mine), "ks = 1.0\n");
+  fs::remove_all(dir);
+}
+
+TEST(LinearizeCli, SpringTurkeyDoubleSupportAlongZ) {
+  const auto r = vmc("linearize spring_turkey --keyframe crouch_52cm --frame torso --direction z --pin left_foot,right_foot "
+                     "--joints root_x,root_z,root_pitch,left_hip,left_knee,right_hip,right_knee --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["coordinates"][0], "torso.z");
+  EXPECT_EQ(j["units"], "kg, N s/m, N/m");
+  // Feet pinned, the body carried by both legs: the vertical inertia is near the 10 kg robot's
+  // (the shins barely move, the thighs partly).
+  const double lambda = j["robot_mass"][0][0];
+  EXPECT_GT(lambda, 8.0);
+  EXPECT_LT(lambda, 10.0);
+  EXPECT_EQ(j["task_to_joint"].size(), 7u);
+}
+
+TEST(LinearizeCli, BadInputIsOneLineExitTwo) {
+  const fs::path dir = cli_test::scratch("linearize_bad");
+  fs::create_directories(dir);
+  const fs::path out = dir / "p.toml";
+  for (const std::string& args :
+       {"double_pendulum --pose=0.3", "double_pendulum --joints elbo", "double_pendulum --frame tip --direction w",
+        "double_pendulum --frame tip", "no_such_robot.xml", "double_pendulum --keyframe nope",
+        "double_pendulum --kv 1,2,3", "double_pendulum --kv=-1", "double_pendulum --pin tip"}) {
+    const auto r = vmc("linearize " + args + " --out " + out.string());
+    EXPECT_EQ(r.exit_code, 2) << args << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
+    EXPECT_FALSE(fs::exists(out)) << args;
+  }
+  fs::remove_all(dir);
+}
+
+}  // namespace
