@@ -59,6 +59,7 @@ add_library(vmc_analysis
   analysis/realisability/passivity.cpp
   analysis/realisability/closed_loop.cpp
   analysis/realisability/realisability_report.cpp
+  analysis/realisability/parameter_limits.cpp
   analysis/loci/parameter_locus.cpp
   models/actuators/actuator.cpp
   models/linear/linear_vmc_problem.cpp

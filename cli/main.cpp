@@ -5,15 +5,16 @@
 #include <vector>
 
 #include "cli/analyze_command.hpp"
+#include "cli/linearize_command.hpp"
 #include "cli/forces_dual_leg_command.hpp"
 #include "cli/forces_trot_support_command.hpp"
-#include "cli/linearize_command.hpp"
 #include "cli/locus_command.hpp"
 #include "cli/report_command.hpp"
 #include "cli/saturation_command.hpp"
 #include "cli/sim_command.hpp"
 #include "cli/sweep_command.hpp"
 #include "cli/tune_command.hpp"
+#include "cli/validate_command.hpp"
 #include "io/checked_write.hpp"
 #include "io/io_error.hpp"
 #include "models/parameter_error.hpp"
@@ -62,6 +63,7 @@ int run(int argc, char** argv) {
   commands.push_back(std::make_unique<vmc::cli::SimCommand>(app));
   commands.push_back(std::make_unique<vmc::cli::SweepCommand>(app));
   commands.push_back(std::make_unique<vmc::cli::TuneCommand>(app));
+  commands.push_back(std::make_unique<vmc::cli::ValidateCommand>(app));
   commands.push_back(std::make_unique<vmc::cli::ReportCommand>(app));
   try {
     app.parse(argc, argv);

@@ -1,4 +1,5 @@
 #include "cli/sim_command.hpp"
+#include "cli/set_option.hpp"
 
 #include <cmath>
 #include <iostream>
@@ -25,20 +26,6 @@ std::string scenarioList() {
   return s;
 }
 
-/// "name=value" -> (name, value), the value a finite number.
-std::pair<std::string, double> parseSet(const std::string& text) {
-  const auto eq = text.find('=');
-  if (eq == std::string::npos || eq == 0) throw ParameterError("--set '" + text + "'", "must be NAME=VALUE");
-  const std::string name = text.substr(0, eq), value = text.substr(eq + 1);
-  try {
-    size_t used = 0;
-    const double v = std::stod(value, &used);
-    if (used != value.size()) throw std::invalid_argument(value);
-    return {name, v};
-  } catch (const std::exception&) {
-    throw ParameterError("--set " + name, "value '" + value + "' is not a number");
-  }
-}
 
 /// An optional positive number within [lo, hi]; 0 (not given) stays 0.
 /// An optional number in its range (config/toml_reader's check and message); not given: 0, the

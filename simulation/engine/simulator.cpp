@@ -130,7 +130,7 @@ SimulationResult simulate(RobotSystem& sys, const Eigen::VectorXd& qpos0, const 
   integrator = makeIntegrator(sys.stateSize(), sys.rootCount(), rhs, roots, io, jacobian);
   result.integrator = integrator->name();
 
-  Eigen::VectorXd y = sys.initialState(qpos0, qvel0, Eigen::VectorXd());
+  Eigen::VectorXd y = sys.initialState(qpos0, qvel0, o.initial_torque_n_m);
   requireRepresentableSampledLoop(sys, y, o);
   const long ticks = std::lround(o.t_end_s / o.control_period_s);
   const long trace_every = std::max(1L, std::lround(o.trace_period_s / o.control_period_s));

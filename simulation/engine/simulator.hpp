@@ -55,6 +55,8 @@ struct SimulationOptions {
   std::vector<std::string> extra_columns;
   std::function<std::vector<double>(const PlantSnapshot&)> extra_values;
   std::vector<std::string> trace_points;  ///< bodies or sites whose world x, y, z go in the trace
+  /// Torques the actuators hold at t = 0 (one per actuator; empty: zero, at rest). CVODE engine.
+  Eigen::VectorXd initial_torque_n_m;
 };
 
 void validate(const SimulationOptions& o);
