@@ -9,6 +9,7 @@
 
 #include "cli/set_option.hpp"
 #include "io/checked_write.hpp"
+#include "config/toml_reader.hpp"
 #include "io/csv.hpp"
 #include "models/parameter_error.hpp"
 #include "plots/validation_plots.hpp"
@@ -58,17 +59,17 @@ CaseResult runCase(const std::string& name, const std::string& description, cons
   for (size_t i = 0; i < s.points.size(); ++i)
     if (measure(s.points[i]).unstable() && first_unstable < 0) first_unstable = static_cast<int>(i);
   // Stable over the sweep (a softer ground raises the limit): go on upwards in the sweep's steps,
-  // up to max_factor times its end.
-  const double step = s.points.size() > 1 ? s.points[1] / s.points[0] : 1.5;
+  // up to max_factor times its end, in steps of at least 1.5.
+  const double step = std::max(s.points.size() > 1 ? s.points[1] / s.points[0] : 1.0, 1.5);
   std::vector<double> points = s.points;
   while (first_unstable < 0 && points.back() * step <= s.max_factor * s.points.back()) {
     points.push_back(points.back() * step);
     if (measure(points.back()).unstable()) first_unstable = static_cast<int>(points.size()) - 1;
   }
   if (first_unstable < 0) {
-    c.note = "stable over the whole sweep (up to " + std::to_string(points.back()) + ")";
+    c.note = "stable over the whole sweep (up to " + formatNumber(points.back()) + ")";
   } else if (first_unstable == 0) {
-    c.note = "unstable already at the sweep's start (" + std::to_string(s.points.front()) + ")";
+    c.note = "unstable already at the sweep's start (" + formatNumber(s.points.front()) + ")";
   } else {
     double lo = points[first_unstable - 1], hi = points[first_unstable];
     for (int k = 0; k < s.bisections; ++k) {
@@ -167,10 +168,10 @@ int ValidateCommand::run() {
 
   std::vector<CaseResult> cases;
   sweep.overrides = rigid;
-  cases.push_back(runCase("rigid", "feet on a rigid ground (ground_stiffness " + std::to_string(pinned_stiffness_) + " N/m)", sweep));
+  cases.push_back(runCase("rigid", "feet on a rigid ground (ground_stiffness " + formatNumber(pinned_stiffness_) + " N/m)", sweep));
   if (!skip_compliant_) {
     sweep.overrides = overrides;
-    cases.push_back(runCase("compliant", "the scenario's compliant ground (ground_stiffness " + std::to_string(compliant_stiffness) + " N/m)", sweep));
+    cases.push_back(runCase("compliant", "the scenario's compliant ground (ground_stiffness " + formatNumber(compliant_stiffness) + " N/m)", sweep));
   }
   const double ratio = cases[0].simulated_limit / predicted.rhp_crossing;
 
@@ -211,7 +212,7 @@ int ValidateCommand::run() {
          << "  predicted: RHP crossing of CL' " << predicted.rhp_crossing << " (at " << predicted.crossing_w_rad_s
          << " rad/s), small-gain limit " << predicted.small_gain_limit << ", passivity limit " << predicted.passivity_limit << "\n";
     for (const CaseResult& c : cases)
-      text << "  simulated, " << c.description << ": " << (std::isfinite(c.simulated_limit) ? std::to_string(c.simulated_limit) : c.note)
+      text << "  simulated, " << c.description << ": " << (std::isfinite(c.simulated_limit) ? formatNumber(c.simulated_limit) : c.note)
            << "  ratio " << c.simulated_limit / predicted.rhp_crossing << "\n";
     text << "  " << (j["agrees"].get<bool>() ? "AGREES" : "DIFFERS") << " (isolated ratio " << ratio << ", accepted 0.85 to 1.15)\n";
   }
@@ -223,13 +224,21 @@ int ValidateCommand::run() {
     std::vector<CertificateCurve> curves;
     std::vector<Row> rows;
     for (size_t k = 0; k < cases.size(); ++k) {
-      CertificateCurve curve{cases[k].description, {}};
+      CertificateCurve curve{"simulated, " + cases[k].name + " ground (" + formatNumber(cases[k].ground_stiffness_n_per_m) + " N/m)", {}};
       for (const GrowthMeasurement& g : cases[k].runs) {
         rows.push_back({static_cast<double>(k), g.parameter, g.growth_rate_1_s, g.peak_deviation_m, g.fell ? 1.0 : 0.0});
         curve.points.push_back({g.parameter, g.growth_rate_1_s});
       }
       curves.push_back(curve);
     }
+    // The linear model's own growth rate, max Re of the poles of CL', over the same values.
+    CertificateCurve linear_curve{"linear model: max Re(pole of CL')", {}, "lines lw 2 dt 3 lc rgb '#404040'"};
+    std::vector<double> values;
+    for (const CaseResult& c : cases)
+      for (const GrowthMeasurement& g : c.runs) values.push_back(g.parameter);
+    std::sort(values.begin(), values.end());
+    for (double v : values) linear_curve.points.push_back({v, largestPoleRealPart(family(v))});
+    curves.push_back(linear_curve);
     writeCsv(*out, "growth.csv", {"case", param_, "growth_rate_1_s", "peak_deviation_m", "fell"}, rows);
     writeCertificatePlot(*out, param_, unit, curves,
                          {{"RHP crossing of CL'", predicted.rhp_crossing},

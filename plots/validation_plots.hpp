@@ -13,6 +13,7 @@ namespace vmc {
 struct CertificateCurve {
   std::string title;
   std::vector<std::pair<double, double>> points;  ///< (parameter, growth rate 1/s); +inf drawn at the top
+  std::string style = "";  ///< gnuplot style; empty: lines and points in the curve's colour
 };
 
 /// Writes certificate_<case>.csv, certificate.gp/.png/.svg. Vertical lines at finite values only.
