@@ -1,9 +1,12 @@
 // `vmc linearize` end to end: the TOML it writes is a problem `vmc analyze --config` accepts, its
-// JSON carries the matrices, and bad input is one line, exit 2, nothing written.
+// JSON carries the matrices, and bad input is one line, exit 2, nothing written. `vmc validate
+// knee-bends`: the JSON contract, the folder it writes, and the README's ratios (the isolated
+// case, sampled and continuous control; these runs are the README's commands).
 
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -82,6 +85,62 @@ TEST(LinearizeCli, BadInputIsOneLineExitTwo) {
     EXPECT_FALSE(fs::exists(out)) << args;
   }
   fs::remove_all(dir);
+}
+
+nlohmann::json validateJson(const std::string& args) {
+  const auto r = vmc("validate knee-bends " + args + " --json");
+  EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.err;
+  return nlohmann::json::parse(r.out);
+}
+
+TEST(ValidateCli, IsolatedActuatorLimitAgreesWithTheRhpCrossing) {
+  // README: "vmc validate knee-bends --isolated-only" (1 kHz sampled control, the robot's).
+  const nlohmann::json j = validateJson("--isolated-only");
+  EXPECT_EQ(j["scenario"], "knee-bends");
+  EXPECT_EQ(j["param"], "k_z");
+  for (const char* key : {"rhp_crossing", "small_gain_limit", "passivity_limit"}) EXPECT_TRUE(j["predicted"][key].is_number()) << key;
+  const double rhp = j["predicted"]["rhp_crossing"], sg = j["predicted"]["small_gain_limit"], pass = j["predicted"]["passivity_limit"];
+  EXPECT_LE(sg, rhp);
+  EXPECT_LE(pass, rhp);
+  const double ratio = j["ratio"];
+  EXPECT_NEAR(ratio, j["simulated_limit"].get<double>() / rhp, 1e-12);
+  EXPECT_GE(ratio, 0.85);
+  EXPECT_LE(ratio, 1.15);
+  // The zero-order hold's delay makes the sampled robot go unstable first.
+  EXPECT_LT(ratio, 1.0);
+  std::cout << "[ README ] sampled: rhp_crossing " << rhp << " N/m at " << j["predicted"]["crossing_w_rad_s"]
+            << " rad/s, small_gain " << sg << ", passivity " << pass << ", simulated " << j["simulated_limit"] << ", ratio " << ratio << "\n";
+}
+
+TEST(ValidateCli, ContinuousControlRemovesTheSamplingGap) {
+  // README: "vmc validate knee-bends --isolated-only --control continuous".
+  const nlohmann::json j = validateJson("--isolated-only --control continuous");
+  const double ratio = j["ratio"];
+  EXPECT_GE(ratio, 0.97);
+  EXPECT_LE(ratio, 1.03);
+  std::cout << "[ README ] continuous: simulated " << j["simulated_limit"] << ", ratio " << ratio << "\n";
+}
+
+TEST(ValidateCli, ShortRunWritesTheFolderAndTheCompliantCase) {
+  const fs::path dir = cli_test::scratch("validate");
+  const auto r = vmc("validate knee-bends --points 4 --bisections 1 --t-end 0.8 --json --out " + dir.string());
+  ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(j.contains("compliant_ground"));
+  // The compliant ground (20 kN/m, in series with the legs) raises the limit far above the pinned prediction.
+  EXPECT_GT(j["compliant_ground"]["ratio"].get<double>(), 2.0) << j["compliant_ground"].dump();
+  for (const char* f : {"validation.json", "growth.csv", "certificate.png", "certificate.svg", "certificate.gp"})
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
+  fs::remove_all(dir);
+}
+
+TEST(ValidateCli, BadInputIsOneLineExitTwo) {
+  for (const std::string& args : {"knee-bends --set k_z=100", "knee-bends --set amplitude=0.1", "knee-bends --set nope=1",
+                                  "knee-bends --param zz", "walking", "knee-bends --t-end 0"}) {
+    const auto r = vmc("validate " + args);
+    EXPECT_EQ(r.exit_code, 2) << args << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
+  }
 }
 
 }  // namespace
