@@ -151,10 +151,14 @@ int ValidateCommand::run() {
   const ProblemFamily family = [&](double v) {
     return stiffness ? linear.problem(v, linear.b_z_n_s_per_m) : linear.problem(linear.k_z_n_per_m, v);
   };
-  const ParameterLimits predicted = stiffness ? parameterLimits(family, 10.0, 1e6) : parameterLimits(family, 0.1, 1e5);
-  if (!std::isfinite(predicted.rhp_crossing) || predicted.rhp_crossing <= (stiffness ? 10.0 : 0.1))
-    throw ParameterError("--param " + param_, "the linear model predicts no crossing of CL' into the right half plane in the range "
-                                              "scanned: nothing to validate against");
+  const double scan_from = stiffness ? 10.0 : 0.1, scan_to = stiffness ? 1e6 : 1e5;  // N/m or N s/m
+  const ParameterLimits predicted = parameterLimits(family, scan_from, scan_to);
+  if (!std::isfinite(predicted.rhp_crossing))
+    throw ParameterError("--param " + param_, "the linear model stays stable for " + param_ + " in [" + formatNumber(scan_from) + ", " +
+                                              formatNumber(scan_to) + "]: no upper stability limit to validate");
+  if (predicted.rhp_crossing <= scan_from)
+    throw ParameterError("--param " + param_, "the linear model is unstable already at " + param_ + " = " + formatNumber(scan_from) +
+                                              ": its limit is a lower bound, and vmc validate sweeps upper limits only");
   Sweep sweep;
   sweep.param = param_;
   sweep.bisections = bisections_;

@@ -33,6 +33,8 @@ for scenario in trot-terrain trot-impact; do  # Zhang 2016 sections 6.2 (Figure 
   echo "== vmc sim $scenario"
   build/vmc sim "$scenario" --out "results/sim/$scenario" || status=1
 done
+echo "== vmc validate knee-bends (issue 12: the linear certificate against the nonlinear Spring Turkey)"
+build/vmc validate knee-bends --out results/validate-knee-bends || status=1
 echo "== beyond the paper: the largest lateral impulse survived, the top forward speed, the slowest actuator"
 build/vmc sim trot-impact --search --out results/sim/trot-impact-search || status=1
 build/vmc sim trot-speed --search --out results/sim/trot-speed-search || status=1

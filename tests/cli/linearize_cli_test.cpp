@@ -1,7 +1,7 @@
 // `vmc linearize` end to end: the TOML it writes is a problem `vmc analyze --config` accepts, its
 // JSON carries the matrices, and bad input is one line, exit 2, nothing written. `vmc validate
-// knee-bends`: the JSON contract, the folder it writes, and the README's ratios (the isolated
-// case, sampled and continuous control; these runs are the README's commands).
+// knee-bends`: the JSON contract, the folder it writes, and the README's figures (these runs are
+// the README's commands; the [ README ] lines print what it quotes).
 
 #include <algorithm>
 #include <cmath>
@@ -93,9 +93,10 @@ nlohmann::json validateJson(const std::string& args) {
   return nlohmann::json::parse(r.out);
 }
 
-TEST(ValidateCli, IsolatedActuatorLimitAgreesWithTheRhpCrossing) {
-  // README: "vmc validate knee-bends --isolated-only" (1 kHz sampled control, the robot's).
-  const nlohmann::json j = validateJson("--isolated-only");
+TEST(ValidateCli, DefaultRunAgreesWhenIsolatedAndWritesItsFolder) {
+  // README: "vmc validate knee-bends --out DIR" (1 kHz sampled control, the robot's; both cases).
+  const fs::path dir = cli_test::scratch("validate");
+  const nlohmann::json j = validateJson("--out " + dir.string());
   EXPECT_EQ(j["scenario"], "knee-bends");
   EXPECT_EQ(j["param"], "k_z");
   for (const char* key : {"rhp_crossing", "small_gain_limit", "passivity_limit"}) EXPECT_TRUE(j["predicted"][key].is_number()) << key;
@@ -106,10 +107,19 @@ TEST(ValidateCli, IsolatedActuatorLimitAgreesWithTheRhpCrossing) {
   EXPECT_NEAR(ratio, j["simulated_limit"].get<double>() / rhp, 1e-12);
   EXPECT_GE(ratio, 0.85);
   EXPECT_LE(ratio, 1.15);
-  // The zero-order hold's delay makes the sampled robot go unstable first.
-  EXPECT_LT(ratio, 1.0);
-  std::cout << "[ README ] sampled: rhp_crossing " << rhp << " N/m at " << j["predicted"]["crossing_w_rad_s"]
-            << " rad/s, small_gain " << sg << ", passivity " << pass << ", simulated " << j["simulated_limit"] << ", ratio " << ratio << "\n";
+  EXPECT_LT(ratio, 1.0);  // the zero-order hold's delay makes the sampled robot go unstable first
+  // The compliant ground (20 kN/m, in series with the legs) raises the limit far above the pinned prediction.
+  const double compliant = j["compliant_ground"]["ratio"];
+  EXPECT_GT(compliant, 2.0) << j["compliant_ground"].dump();
+  for (const char* f : {"validation.json", "growth.csv", "certificate.png", "certificate.svg", "certificate.gp"})
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
+  const nlohmann::json& lm = j["linear_model"];
+  std::cout << "[ README ] Lambda_z " << lm["mass_kg"] << " kg, K_z " << lm["stiffness_n_per_m"] << " N/m, S "
+            << lm["reflection_rad2_per_m2"] << ", S k_s " << lm["task_sea_stiffness_n_per_m"] << " N/m\n"
+            << "[ README ] rhp_crossing " << rhp << " N/m at " << j["predicted"]["crossing_w_rad_s"] << " rad/s, small_gain " << sg
+            << ", passivity " << pass << "\n[ README ] sampled, rigid: simulated " << j["simulated_limit"] << ", ratio " << ratio
+            << "\n[ README ] sampled, compliant: simulated " << j["compliant_ground"]["simulated_limit"] << ", ratio " << compliant << "\n";
+  fs::remove_all(dir);
 }
 
 TEST(ValidateCli, ContinuousControlRemovesTheSamplingGap) {
@@ -119,19 +129,9 @@ TEST(ValidateCli, ContinuousControlRemovesTheSamplingGap) {
   EXPECT_GE(ratio, 0.97);
   EXPECT_LE(ratio, 1.03);
   std::cout << "[ README ] continuous: simulated " << j["simulated_limit"] << ", ratio " << ratio << "\n";
-}
-
-TEST(ValidateCli, ShortRunWritesTheFolderAndTheCompliantCase) {
-  const fs::path dir = cli_test::scratch("validate");
-  const auto r = vmc("validate knee-bends --points 4 --bisections 1 --t-end 0.8 --json --out " + dir.string());
-  ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.err;
-  const nlohmann::json j = nlohmann::json::parse(r.out);
-  ASSERT_TRUE(j.contains("compliant_ground"));
-  // The compliant ground (20 kN/m, in series with the legs) raises the limit far above the pinned prediction.
-  EXPECT_GT(j["compliant_ground"]["ratio"].get<double>(), 2.0) << j["compliant_ground"].dump();
-  for (const char* f : {"validation.json", "growth.csv", "certificate.png", "certificate.svg", "certificate.gp"})
-    EXPECT_TRUE(fs::exists(dir / f)) << f;
-  fs::remove_all(dir);
+  for (const auto& run : j["isolated"]["runs"])
+    std::cout << "[ README ]   k_z " << run["value"] << ": simulated growth " << run["growth_rate_1_s"] << ", linear "
+              << run["linear_growth_rate_1_s"] << " 1/s\n";
 }
 
 TEST(ValidateCli, BadInputIsOneLineExitTwo) {
