@@ -58,18 +58,21 @@ CaseResult runCase(const std::string& name, const std::string& description, cons
   int first_unstable = -1;
   for (size_t i = 0; i < s.points.size(); ++i)
     if (measure(s.points[i]).unstable() && first_unstable < 0) first_unstable = static_cast<int>(i);
-  // Stable over the sweep (a softer ground raises the limit): go on upwards in the sweep's steps,
-  // up to max_factor times its end, in steps of at least 1.5.
-  const double step = std::max(s.points.size() > 1 ? s.points[1] / s.points[0] : 1.0, 1.5);
+  // Stable over the sweep (a softer ground raises the limit): go on in the sweep's direction, in
+  // steps of at least 1.5, up to max_factor beyond its end.
+  const bool upward = s.points.size() < 2 || s.points[1] > s.points[0];
+  const double ratio = s.points.size() > 1 ? std::max(s.points[1] / s.points[0], s.points[0] / s.points[1]) : 1.0;
+  const double step = upward ? std::max(ratio, 1.5) : 1.0 / std::max(ratio, 1.5);
+  const auto within = [&](double v) { return upward ? v <= s.max_factor * s.points.back() : v >= s.points.back() / s.max_factor; };
   std::vector<double> points = s.points;
-  while (first_unstable < 0 && points.back() * step <= s.max_factor * s.points.back()) {
+  while (first_unstable < 0 && within(points.back() * step)) {
     points.push_back(points.back() * step);
     if (measure(points.back()).unstable()) first_unstable = static_cast<int>(points.size()) - 1;
   }
   if (first_unstable < 0) {
-    c.note = "stable over the whole sweep (up to " + formatNumber(points.back()) + ")";
+    c.note = "stable over the whole sweep (to " + formatNumber(points.back()) + ")";
   } else if (first_unstable == 0) {
-    c.note = "unstable already at the sweep's start (" + formatNumber(s.points.front()) + ")";
+    c.note = "unstable already at the sweep's first point (" + formatNumber(s.points.front()) + ")";
   } else {
     double lo = points[first_unstable - 1], hi = points[first_unstable];
     for (int k = 0; k < s.bisections; ++k) {
@@ -152,13 +155,17 @@ int ValidateCommand::run() {
     return stiffness ? linear.problem(v, linear.b_z_n_s_per_m) : linear.problem(linear.k_z_n_per_m, v);
   };
   const double scan_from = stiffness ? 10.0 : 0.1, scan_to = stiffness ? 1e6 : 1e5;  // N/m or N s/m
-  const ParameterLimits predicted = parameterLimits(family, scan_from, scan_to);
+  // An upper limit (too stiff) unless CL' is unstable at the scan's low end: then a lower one (too
+  // little damping, say), unstable below it.
+  const bool lower = largestPoleRealPart(family(scan_from)) >= 0.0;
+  const ParameterLimits predicted =
+      parameterLimits(family, scan_from, scan_to, 120, lower ? LimitSense::kLower : LimitSense::kUpper);
   if (!std::isfinite(predicted.rhp_crossing))
     throw ParameterError("--param " + param_, "the linear model stays stable for " + param_ + " in [" + formatNumber(scan_from) + ", " +
-                                              formatNumber(scan_to) + "]: no upper stability limit to validate");
-  if (predicted.rhp_crossing <= scan_from)
-    throw ParameterError("--param " + param_, "the linear model is unstable already at " + param_ + " = " + formatNumber(scan_from) +
-                                              ": its limit is a lower bound, and vmc validate sweeps upper limits only");
+                                              formatNumber(scan_to) + "]: no stability limit to validate");
+  if (predicted.rhp_crossing >= scan_to)
+    throw ParameterError("--param " + param_, "the linear model is unstable for every " + param_ + " in [" + formatNumber(scan_from) +
+                                              ", " + formatNumber(scan_to) + "]: nothing to validate");
   Sweep sweep;
   sweep.param = param_;
   sweep.bisections = bisections_;
@@ -169,6 +176,7 @@ int ValidateCommand::run() {
   sweep.growth.window_s = std::clamp(2.0 * 2.0 * M_PI / std::max(predicted.crossing_w_rad_s, 1.0), 0.02, 0.25);
   const double lo = predicted.rhp_crossing * (1.0 - span_), hi = predicted.rhp_crossing * (1.0 + span_);
   for (int i = 0; i < points_; ++i) sweep.points.push_back(lo * std::pow(hi / lo, static_cast<double>(i) / (points_ - 1)));
+  if (lower) std::reverse(sweep.points.begin(), sweep.points.end());  // swept towards the instability
 
   std::vector<CaseResult> cases;
   sweep.overrides = rigid;
@@ -188,6 +196,7 @@ int ValidateCommand::run() {
                     {"small_gain_limit", number(predicted.small_gain_limit)},
                     {"passivity_limit", number(predicted.passivity_limit)},
                     {"crossing_w_rad_s", number(predicted.crossing_w_rad_s)}};
+  j["limit"] = lower ? "lower: unstable below it" : "upper: unstable above it";
   j["simulated_limit"] = number(cases[0].simulated_limit);
   j["ratio"] = number(ratio);
   j["agrees"] = ratio >= 0.85 && ratio <= 1.15;

@@ -1,5 +1,6 @@
 #include "analysis/realisability/parameter_limits.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -22,7 +23,7 @@ double firstFailure(const std::function<bool(double)>& holds, const std::vector<
   for (size_t i = 1; i < scan.size(); ++i) {
     if (holds(scan[i])) continue;
     double a = scan[i - 1], b = scan[i];
-    while (b - a > 1e-10 * b) {
+    while (std::abs(b - a) > 1e-10 * std::max(std::abs(a), std::abs(b))) {
       const double mid = 0.5 * (a + b);
       (holds(mid) ? a : b) = mid;
     }
@@ -39,17 +40,18 @@ double largestPoleRealPart(const LinearVmcProblem& p) {
   return m;
 }
 
-ParameterLimits parameterLimits(const ProblemFamily& problem_at, double from, double to, int scan_points) {
+ParameterLimits parameterLimits(const ProblemFamily& problem_at, double from, double to, int scan_points, LimitSense sense) {
   if (!(from > 0.0 && to > from && std::isfinite(to)))
     throw ParameterError("from", from, "must satisfy 0 < from < to = " + std::to_string(to));
   std::vector<double> scan(std::max(scan_points, 2));
   for (size_t i = 0; i < scan.size(); ++i) scan[i] = from * std::pow(to / from, static_cast<double>(i) / (scan.size() - 1));
+  if (sense == LimitSense::kLower) std::reverse(scan.begin(), scan.end());  // towards the failure
   ParameterLimits limits;
   const auto growth = [&](double p) { return largestPoleRealPart(problem_at(p)); };
   limits.rhp_crossing = kNaN;
   limits.crossing_w_rad_s = kNaN;
   if (growth(scan.front()) >= 0.0) {
-    limits.rhp_crossing = from;
+    limits.rhp_crossing = scan.front();
   } else {
     for (size_t i = 1; i < scan.size(); ++i)
       if (growth(scan[i]) >= 0.0) {

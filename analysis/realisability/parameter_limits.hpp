@@ -12,7 +12,9 @@
 //                     below rhp_crossing too
 // Each is bracketed on a logarithmic scan of [from, to] (from > 0) and then bisected: the limit is
 // the first change from "holds" to "fails" on the scan, NaN when the property holds everywhere on
-// it, `from` when it fails already there.
+// it, `from` when it fails already there. An upper limit scans upwards from `from`; a lower limit
+// (a least damping, say) scans downwards from `to`, and "below" then reads "above": the limits are
+// the largest values where the property fails, `to` when it fails already there.
 
 #include <functional>
 
@@ -29,8 +31,11 @@ struct ParameterLimits {
 
 using ProblemFamily = std::function<LinearVmcProblem(double parameter)>;
 
+enum class LimitSense { kUpper, kLower };
+
 /// Throws ParameterError("from") unless 0 < from < to.
-ParameterLimits parameterLimits(const ProblemFamily& problem_at, double from, double to, int scan_points = 120);
+ParameterLimits parameterLimits(const ProblemFamily& problem_at, double from, double to, int scan_points = 120,
+                                LimitSense sense = LimitSense::kUpper);
 
 /// max Re of the poles of CL' (1/s): < 0 stable.
 double largestPoleRealPart(const LinearVmcProblem& p);

@@ -134,6 +134,23 @@ TEST(ValidateCli, ContinuousControlRemovesTheSamplingGap) {
               << run["linear_growth_rate_1_s"] << " 1/s\n";
 }
 
+TEST(ValidateCli, DampingHasALowerLimit) {
+  // README: "vmc validate knee-bends --param b_z --set k_z=45000 --isolated-only [--control continuous]".
+  const nlohmann::json sampled = validateJson("--param b_z --set k_z=45000 --isolated-only");
+  const nlohmann::json continuous = validateJson("--param b_z --set k_z=45000 --isolated-only --control continuous");
+  EXPECT_EQ(sampled["limit"], "lower: unstable below it");
+  const double rhp = sampled["predicted"]["rhp_crossing"];
+  EXPECT_GE(sampled["predicted"]["small_gain_limit"].get<double>(), rhp);
+  EXPECT_GE(sampled["predicted"]["passivity_limit"].get<double>(), rhp);
+  const double r_sampled = sampled["ratio"], r_continuous = continuous["ratio"];
+  EXPECT_GE(r_continuous, 0.95);
+  EXPECT_LE(r_continuous, 1.05);
+  EXPECT_GT(r_sampled, r_continuous);  // the hold's delay needs more damping
+  std::cout << "[ README ] b_z: rhp_crossing " << rhp << " N s/m, small_gain " << sampled["predicted"]["small_gain_limit"]
+            << ", passivity " << sampled["predicted"]["passivity_limit"] << "; sampled " << sampled["simulated_limit"] << " (ratio "
+            << r_sampled << "), continuous " << continuous["simulated_limit"] << " (ratio " << r_continuous << ")\n";
+}
+
 TEST(ValidateCli, BadInputIsOneLineExitTwo) {
   for (const std::string& args : {"knee-bends --set k_z=100", "knee-bends --set amplitude=0.1", "knee-bends --set nope=1",
                                   "knee-bends --param zz", "walking", "knee-bends --t-end 0"}) {

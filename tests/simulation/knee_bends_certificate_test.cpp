@@ -44,6 +44,19 @@ TEST(ParameterLimits, RhpCrossingMatchesRouthHurwitz) {
   EXPECT_GT(largestPoleRealPart(seaMass(m, ks, wn, zn, 1.01 * k_cross, b)), 0.0);
 }
 
+TEST(ParameterLimits, LowerLimitOfTheDampingIsWhereStabilityBegins) {
+  // Stiff enough that too little damping destabilises CL': the limit is scanned down from `to`.
+  const auto family = [](double b) { return seaMass(9.0, 10000.0, 125.0, 0.7, 45000.0, b); };
+  ASSERT_GT(largestPoleRealPart(family(0.1)), 0.0);
+  const ParameterLimits limits = parameterLimits(family, 0.1, 1e5, 120, LimitSense::kLower);
+  ASSERT_TRUE(std::isfinite(limits.rhp_crossing));
+  EXPECT_GT(largestPoleRealPart(family(0.999 * limits.rhp_crossing)), 0.0);
+  EXPECT_LT(largestPoleRealPart(family(1.001 * limits.rhp_crossing)), 0.0);
+  // The certificates need more damping than stability does.
+  EXPECT_GE(limits.small_gain_limit, limits.rhp_crossing);
+  EXPECT_GE(limits.passivity_limit, limits.rhp_crossing);
+}
+
 TEST(ParameterLimits, NoCrossingIsNaN) {
   // An ideal actuator: CL' = CL is stable for every positive stiffness.
   const ParameterLimits limits = parameterLimits(
