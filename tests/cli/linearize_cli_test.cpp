@@ -153,7 +153,8 @@ TEST(ValidateCli, DampingHasALowerLimit) {
 
 TEST(ValidateCli, BadInputIsOneLineExitTwo) {
   for (const std::string& args : {"knee-bends --set k_z=100", "knee-bends --set amplitude=0.1", "knee-bends --set nope=1",
-                                  "knee-bends --param zz", "walking", "knee-bends --t-end 0"}) {
+                                  "knee-bends --param zz", "walking", "knee-bends --t-end 0",
+                                  "knee-bends --param b_z"}) {  // stable for every b_z at k_z = 1500: nothing to validate
     const auto r = vmc("validate " + args);
     EXPECT_EQ(r.exit_code, 2) << args << ": " << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
