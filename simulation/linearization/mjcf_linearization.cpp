@@ -116,6 +116,7 @@ MjcfLinearization linearizeMjcf(const std::shared_ptr<const RobotModel>& model, 
   if (!(r.step > 0.0 && r.step < 1e-2)) throw ParameterError("--step", r.step, "must be in (0, 0.01) (rad or m)");
   MjcfLinearization out;
   selectDofs(*model, r.joints, out);
+  if (out.dofs.empty()) throw ParameterError("--joints", "the model has no hinge or slide joint to linearise");
 
   RobotData data(model);
   const int nv = m->nv;
