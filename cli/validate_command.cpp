@@ -14,6 +14,7 @@
 #include "models/parameter_error.hpp"
 #include "plots/validation_plots.hpp"
 #include "reports/run_metadata.hpp"
+#include "analysis/loci/parameter_locus.hpp"
 #include "analysis/realisability/parameter_limits.hpp"
 #include "simulation/validation/knee_bends_certificate.hpp"
 
@@ -186,6 +187,22 @@ int ValidateCommand::run() {
     cases.push_back(runCase("compliant", "the scenario's compliant ground (ground_stiffness " + formatNumber(compliant_stiffness) + " N/m)", sweep));
   }
   const double ratio = cases[0].simulated_limit / predicted.rhp_crossing;
+  // The whole simulation model linearised (continuous control), per case: where its max Re(pole)
+  // crosses zero, bisected on the same scale as the sweep.
+  std::vector<double> full_crossings;
+  for (const auto& c : {rigid, overrides}) {
+    if (full_crossings.size() == cases.size()) break;
+    const SettledState settled = settledState(c, param_, predicted.rhp_crossing * (lower ? 1.0 + span_ : 1.0 - span_), 1.5);
+    const auto growth = [&](double v) { return fullModelGrowthRate(c, param_, v, settled); };
+    double a = sweep.points.front(), b = sweep.points.front();
+    double crossing = NAN;
+    for (int k = 0; k < 40 && std::isnan(crossing) && growth(a) < 0.0; ++k) {
+      b = lower ? a / 1.25 : a * 1.25;
+      if (growth(b) >= 0.0) crossing = bisectSignChange(growth, a, b);
+      a = b;
+    }
+    full_crossings.push_back(crossing);
+  }
 
   const std::string unit = stiffness ? "N/m" : "N s/m";
   nlohmann::json j;
@@ -212,7 +229,11 @@ int ValidateCommand::run() {
                        {"k_z_n_per_m", linear.k_z_n_per_m},
                        {"b_z_n_s_per_m", linear.b_z_n_s_per_m}};
   j["isolated"] = caseJson(cases[0], predicted.rhp_crossing, family);
-  if (cases.size() > 1) j["compliant_ground"] = caseJson(cases[1], predicted.rhp_crossing, family);
+  j["isolated"]["whole_model_crossing"] = number(full_crossings[0]);
+  if (cases.size() > 1) {
+    j["compliant_ground"] = caseJson(cases[1], predicted.rhp_crossing, family);
+    j["compliant_ground"]["whole_model_crossing"] = number(full_crossings[1]);
+  }
 
   std::ostringstream text;
   if (json_) {
@@ -224,9 +245,12 @@ int ValidateCommand::run() {
          << linear.reflection_rad2_per_m2 * linear.joint_sea_stiffness_n_m_per_rad << " N/m\n"
          << "  predicted: RHP crossing of CL' " << predicted.rhp_crossing << " (at " << predicted.crossing_w_rad_s
          << " rad/s), small-gain limit " << predicted.small_gain_limit << ", passivity limit " << predicted.passivity_limit << "\n";
-    for (const CaseResult& c : cases)
+    for (size_t k = 0; k < cases.size(); ++k) {
+      const CaseResult& c = cases[k];
       text << "  simulated, " << c.description << ": " << (std::isfinite(c.simulated_limit) ? formatNumber(c.simulated_limit) : c.note)
-           << "  ratio " << c.simulated_limit / predicted.rhp_crossing << "\n";
+           << "  ratio " << c.simulated_limit / predicted.rhp_crossing << "\n"
+           << "    the whole simulation model linearised (continuous control) crosses at " << formatNumber(full_crossings[k]) << "\n";
+    }
     text << "  " << (j["agrees"].get<bool>() ? "AGREES" : "DIFFERS") << " (isolated ratio " << ratio << ", accepted 0.85 to 1.15)\n";
   }
   writeStdout(text.str());

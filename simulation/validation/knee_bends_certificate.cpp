@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include <Eigen/Eigenvalues>
+
 #include "models/parameter_error.hpp"
 #include "simulation/scenarios/scenario.hpp"
 
@@ -136,6 +138,58 @@ GrowthMeasurement measureGrowth(const std::map<std::string, double>& overrides, 
   if (std::isnan(g.growth_rate_1_s) && (g.fell || g.peak_deviation_m > kLinearAmplitude_m || !g.complete || g.saturated_at_s >= 0.0))
     g.growth_rate_1_s = std::numeric_limits<double>::infinity();
   return g;
+}
+
+SettledState settledState(const std::map<std::string, double>& overrides, const std::string& param, double value, double t_end_s) {
+  std::map<std::string, double> with = overrides;
+  with[param] = value;
+  ScenarioSetup s = standingSetup(with);
+  s.options.t_end_s = t_end_s;
+  s.options.control = ControlMode::kContinuous;
+  s.options.energy_audit = false;
+  RobotSystem system(s.robot, *s.controller);
+  const Eigen::VectorXd y0 = system.initialState(s.qpos0, Eigen::VectorXd::Zero(s.qvel0.size()), Eigen::VectorXd());
+  s.options.initial_torque_n_m = s.controller->evaluate(system.sensors(0.0, y0)).torque_n_m;
+  const SimulationResult r = simulate(system, s.qpos0, s.qvel0, s.options);
+  if (!r.complete || !r.stop_reason.empty() || r.trace.rows.empty())
+    throw std::runtime_error("knee-bends did not settle at " + param + " = " + std::to_string(value) + ": " + r.failure + r.stop_reason);
+  const std::vector<double>& last = r.trace.rows.back();
+  SettledState out;
+  const RobotModel& model = *s.robot.model;
+  out.qpos.resize(model.nq());
+  for (const std::string& j : model.jointNames()) out.qpos(model.qposAddress(j)) = last[r.trace.column("q_" + j)];
+  out.torque_n_m.resize(s.robot.actuators.size());
+  for (size_t i = 0; i < s.robot.actuators.size(); ++i) out.torque_n_m(i) = last[r.trace.column("tau_" + s.robot.actuators[i].joint)];
+  return out;
+}
+
+double fullModelGrowthRate(const std::map<std::string, double>& overrides, const std::string& param, double value,
+                           const SettledState& at) {
+  std::map<std::string, double> with = overrides;
+  with[param] = value;
+  ScenarioSetup s = standingSetup(with);
+  RobotSystem system(s.robot, *s.controller);
+  const Eigen::VectorXd y = system.initialState(at.qpos, Eigen::VectorXd::Zero(s.robot.model->nv()), at.torque_n_m);
+  const int n = system.integralIndex();  // the states before the energy integrals
+  Eigen::MatrixXd a(n, n);
+  Eigen::VectorXd plus(system.stateSize()), minus(system.stateSize());
+  std::string failure;
+  for (int i = 0; i < n; ++i) {
+    const double h = 1e-7 * std::max(1.0, std::abs(y(i)));
+    Eigen::VectorXd yp = y, ym = y;
+    yp(i) += h, ym(i) -= h;
+    if (!system.derivatives(0.0, yp, nullptr, plus, &failure) || !system.derivatives(0.0, ym, nullptr, minus, &failure))
+      throw std::runtime_error("knee-bends linearisation: " + failure);
+    a.col(i) = (plus.head(n) - minus.head(n)) / (2.0 * h);
+  }
+  const Eigen::VectorXcd poles = Eigen::EigenSolver<Eigen::MatrixXd>(a, false).eigenvalues();
+  // Neutral modes (|s| below kNeutralPole_rad_s) are left out: nothing holds the robot's place along
+  // the ground (regularised friction is a damper), so its translation is a pole at 0 that the
+  // differences put at +-1e-3.
+  double growth = -std::numeric_limits<double>::infinity();
+  for (int i = 0; i < poles.size(); ++i)
+    if (std::abs(poles(i)) >= kNeutralPole_rad_s) growth = std::max(growth, poles(i).real());
+  return growth;
 }
 
 }  // namespace vmc

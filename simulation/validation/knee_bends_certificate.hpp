@@ -65,6 +65,22 @@ struct GrowthMeasurement {
 };
 
 constexpr double kLinearAmplitude_m = 0.01;
+constexpr double kNeutralPole_rad_s = 0.1;
+
+/// The state a stable run settles to: joint positions (qpos, nq) and actuator torques at its end.
+struct SettledState {
+  Eigen::VectorXd qpos, torque_n_m;
+};
+/// Runs knee-bends (set point held, SEAs, continuous control) for t_end_s and reads its last row.
+SettledState settledState(const std::map<std::string, double>& overrides, const std::string& param, double value, double t_end_s);
+
+/// A second, independent prediction: the whole simulation model (every DOF, the compliant contact
+/// with its regularised friction, the SEA states, the controller inside the right-hand side, i.e.
+/// continuous control) linearised about `at`, A = d ydot / dy by central differences (the energy
+/// integrals left out); returns max Re(eig A) (1/s) over the poles with |s| >= kNeutralPole_rad_s. It has what the one-coordinate chapter-7 problem
+/// leaves out (the ground, x and pitch, the legs' own dynamics) and nothing of the zero-order hold.
+double fullModelGrowthRate(const std::map<std::string, double>& overrides, const std::string& param, double value,
+                           const SettledState& at);
 
 /// One run of knee-bends with `param` = value (and the overrides), SEAs on every joint.
 GrowthMeasurement measureGrowth(const std::map<std::string, double>& overrides, const std::string& param, double value,

@@ -118,17 +118,25 @@ TEST(ValidateCli, DefaultRunAgreesWhenIsolatedAndWritesItsFolder) {
             << lm["reflection_rad2_per_m2"] << ", S k_s " << lm["task_sea_stiffness_n_per_m"] << " N/m\n"
             << "[ README ] rhp_crossing " << rhp << " N/m at " << j["predicted"]["crossing_w_rad_s"] << " rad/s, small_gain " << sg
             << ", passivity " << pass << "\n[ README ] sampled, rigid: simulated " << j["simulated_limit"] << ", ratio " << ratio
-            << "\n[ README ] sampled, compliant: simulated " << j["compliant_ground"]["simulated_limit"] << ", ratio " << compliant << "\n";
+            << "\n[ README ] sampled, compliant: simulated " << j["compliant_ground"]["simulated_limit"] << ", ratio " << compliant << "\n"
+            << "[ README ] whole model: rigid " << j["isolated"]["whole_model_crossing"] << ", compliant "
+            << j["compliant_ground"]["whole_model_crossing"] << "\n";
   fs::remove_all(dir);
 }
 
 TEST(ValidateCli, ContinuousControlRemovesTheSamplingGap) {
-  // README: "vmc validate knee-bends --isolated-only --control continuous".
-  const nlohmann::json j = validateJson("--isolated-only --control continuous");
+  // README: "vmc validate knee-bends --control continuous".
+  const nlohmann::json j = validateJson("--control continuous");
   const double ratio = j["ratio"];
   EXPECT_GE(ratio, 0.97);
   EXPECT_LE(ratio, 1.03);
-  std::cout << "[ README ] continuous: simulated " << j["simulated_limit"] << ", ratio " << ratio << "\n";
+  // The whole simulation model linearised has the ground the chapter-7 problem leaves out: it
+  // predicts both cases' continuous-control limits.
+  for (const char* c : {"isolated", "compliant_ground"}) {
+    const double sim = j[c]["simulated_limit"], whole = j[c]["whole_model_crossing"];
+    EXPECT_NEAR(sim / whole, 1.0, 0.02) << c;
+    std::cout << "[ README ] continuous, " << c << ": simulated " << sim << " (ratio " << j[c]["ratio"] << "), whole model " << whole << "\n";
+  }
   for (const auto& run : j["isolated"]["runs"])
     std::cout << "[ README ]   k_z " << run["value"] << ": simulated growth " << run["growth_rate_1_s"] << ", linear "
               << run["linear_growth_rate_1_s"] << " 1/s\n";
