@@ -110,6 +110,11 @@ TEST(KneeBendsCertificate, LinearModelAndShortRunsEitherSideOfTheCrossing) {
   EXPECT_TRUE(below.complete) << below.failure;
   EXPECT_FALSE(below.unstable()) << below.growth_rate_1_s;
   EXPECT_TRUE(above.unstable()) << above.growth_rate_1_s;
+
+  // The whole simulation model linearised about the settled state agrees on the side of the crossing.
+  const SettledState settled = settledState(rigid, "k_z", 0.6 * limits.rhp_crossing, 1.0);
+  EXPECT_LT(fullModelGrowthRate(rigid, "k_z", 0.6 * limits.rhp_crossing, settled), 0.0);
+  EXPECT_GT(fullModelGrowthRate(rigid, "k_z", 1.5 * limits.rhp_crossing, settled), 0.0);
 }
 
 }  // namespace
