@@ -23,6 +23,13 @@ ScenarioSetup standingSetup(std::map<std::string, double> overrides) {
   return s;
 }
 
+/// The SEAs start holding the controller's first command, so the run starts near equilibrium:
+/// from rest (zero torque) the robot would first drop, a transient far larger than the kick.
+void holdFirstCommand(RobotSystem& system, ScenarioSetup& s) {
+  const Eigen::VectorXd y0 = system.initialState(s.qpos0, Eigen::VectorXd::Zero(s.qvel0.size()), Eigen::VectorXd());
+  s.options.initial_torque_n_m = s.controller->evaluate(system.sensors(0.0, y0)).torque_n_m;
+}
+
 }  // namespace
 
 LinearVmcProblem KneeBendsLinearModel::problem(double k_z, double b_z) const {
@@ -104,10 +111,7 @@ GrowthMeasurement measureGrowth(const std::map<std::string, double>& overrides, 
   s.options.energy_audit = false;
   s.options.progress = nullptr;
   RobotSystem system(s.robot, *s.controller);
-  // The SEAs start holding the controller's first command, so the run starts near equilibrium:
-  // from rest (zero torque) the robot would first drop, a transient far larger than the kick.
-  const Eigen::VectorXd y0 = system.initialState(s.qpos0, Eigen::VectorXd::Zero(s.qvel0.size()), Eigen::VectorXd());
-  s.options.initial_torque_n_m = s.controller->evaluate(system.sensors(0.0, y0)).torque_n_m;
+  holdFirstCommand(system, s);
   const SimulationResult r = simulate(system, s.qpos0, s.qvel0, s.options);
   GrowthMeasurement g;
   g.parameter = value;
@@ -148,8 +152,7 @@ SettledState settledState(const std::map<std::string, double>& overrides, const 
   s.options.control = ControlMode::kContinuous;
   s.options.energy_audit = false;
   RobotSystem system(s.robot, *s.controller);
-  const Eigen::VectorXd y0 = system.initialState(s.qpos0, Eigen::VectorXd::Zero(s.qvel0.size()), Eigen::VectorXd());
-  s.options.initial_torque_n_m = s.controller->evaluate(system.sensors(0.0, y0)).torque_n_m;
+  holdFirstCommand(system, s);
   const SimulationResult r = simulate(system, s.qpos0, s.qvel0, s.options);
   if (!r.complete || !r.stop_reason.empty() || r.trace.rows.empty())
     throw std::runtime_error("knee-bends did not settle at " + param + " = " + std::to_string(value) + ": " + r.failure + r.stop_reason);
