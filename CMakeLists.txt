@@ -42,8 +42,10 @@ add_library(vmc_io
   io/file_lock.cpp
   io/output_directory.cpp
   io/output_path.cpp
+  io/toml_writer.cpp
 )
 target_include_directories(vmc_io PUBLIC ${VMC_INCLUDE_ROOT} $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)
+target_link_libraries(vmc_io PUBLIC Eigen3::Eigen)
 
 # Linear-systems core and the chapter 6-8 realisability analysis.
 add_library(vmc_analysis
@@ -66,6 +68,7 @@ add_library(vmc_analysis
   analysis/realisability/actuator_demand.cpp
   analysis/realisability/large_force_bandwidth.cpp
   analysis/realisability/implementation_spread.cpp
+  analysis/realisability/parameter_limits.cpp
   analysis/loci/parameter_locus.cpp
   models/actuators/actuator.cpp
   models/actuators/actuator_bandwidth.cpp

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "cli/analyze_command.hpp"
+#include "cli/linearize_command.hpp"
 #include "cli/forces_dual_leg_command.hpp"
 #include "cli/forces_trot_support_command.hpp"
 #include "cli/locus_command.hpp"
@@ -13,6 +14,7 @@
 #include "cli/sim_command.hpp"
 #include "cli/sweep_command.hpp"
 #include "cli/tune_command.hpp"
+#include "cli/validate_command.hpp"
 #include "io/checked_write.hpp"
 #include "io/io_error.hpp"
 #include "models/parameter_error.hpp"
@@ -49,6 +51,7 @@ int run(int argc, char** argv) {
   std::vector<std::unique_ptr<vmc::cli::Command>> commands;
   commands.push_back(std::make_unique<vmc::cli::AnalyzeCommand>(app));
   commands.push_back(std::make_unique<vmc::cli::LocusCommand>(app));
+  commands.push_back(std::make_unique<vmc::cli::LinearizeCommand>(app));
   // The names MATLAB and python-control users know (README: "MATLAB names").
   commands.push_back(std::make_unique<vmc::cli::AnalyzeCommand>(app, vmc::cli::AnalyzeCommand::Mode::bode));
   commands.push_back(std::make_unique<vmc::cli::AnalyzeCommand>(app, vmc::cli::AnalyzeCommand::Mode::sigma));
@@ -64,6 +67,7 @@ int run(int argc, char** argv) {
   commands.push_back(std::make_unique<vmc::cli::SimCommand>(app));
   commands.push_back(std::make_unique<vmc::cli::SweepCommand>(app));
   commands.push_back(std::make_unique<vmc::cli::TuneCommand>(app));
+  commands.push_back(std::make_unique<vmc::cli::ValidateCommand>(app));
   commands.push_back(std::make_unique<vmc::cli::ReportCommand>(app));
   try {
     app.parse(argc, argv);
