@@ -18,6 +18,9 @@ export LSAN_OPTIONS="suppressions=$PWD/scripts/lsan-suppressions.txt:print_suppr
 # allocations per rank, none with a vmc frame). The tests that start ranks therefore run with
 # ASan and UBSan on but leak detection off; every other test keeps leak detection.
 mpi_tests="^SweepCommand\.(TwoThreadsAndTwoMpiRanksWriteIdenticalFiles|MpiRanksTakeChunksDynamicallyAndTheFileIsTheSame)\$"
-ctest --test-dir build-sanitize --output-on-failure -j "$(nproc)" -E "${mpi_tests}"
+# The quadruped's acceptance executable (label acceptance: six 80 s trots and bisections, 5 CPU
+# minutes in Release under load) is left out here: its code paths are the ones the fast quadruped tests run
+# under the sanitizers, and instrumented it would add a quarter of an hour to CI for no new path.
+ctest --test-dir build-sanitize --output-on-failure -j "$(nproc)" -E "${mpi_tests}" -LE acceptance
 ASAN_OPTIONS="${ASAN_OPTIONS/detect_leaks=1/detect_leaks=0}" \
   ctest --test-dir build-sanitize --output-on-failure -R "${mpi_tests}"

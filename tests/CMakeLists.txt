@@ -109,7 +109,7 @@ gtest_discover_tests(vmc_fuzz_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200
 # minutes of simulation, hence their own executable and a generous timeout.
 add_executable(vmc_quadruped_acceptance_tests acceptance/quadruped_trot_acceptance_test.cpp)
 target_link_libraries(vmc_quadruped_acceptance_tests PRIVATE vmc_cli_lib GTest::gtest_main)
-gtest_discover_tests(vmc_quadruped_acceptance_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 3600)
+gtest_discover_tests(vmc_quadruped_acceptance_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 3600 LABELS acceptance)
 
 # Issue 13 part 4, vmc as a library: installs this build into a temporary prefix, checks the layout
 # and the installed `vmc --version`, then configures, builds and runs examples/cmake-consumer against
