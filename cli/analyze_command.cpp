@@ -1,6 +1,7 @@
 #include "cli/analyze_command.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <sstream>
 
@@ -8,6 +9,7 @@
 #include "cli/report_command.hpp"
 #include "io/checked_write.hpp"
 #include "io/csv.hpp"
+#include "models/parameter_error.hpp"
 #include "reports/analysis_report.hpp"
 #include "reports/run_metadata.hpp"
 
@@ -78,6 +80,10 @@ AnalyzeCommand::AnalyzeCommand(CLI::App& parent, Mode mode) : mode_(mode) {
                                       "decade above the dynamics, at least 1000)");
   app_->add_option("--points", points_, "exactly this many log-spaced frequencies (2 to 100000) instead of the default "
                                         "grid (600 log-spaced points plus points around every resonance)");
+  app_->add_option("--model", model_, "linearise this MJCF robot (file, or the stem of one in models/robots) at --pose or "
+                                      "--keyframe and analyse it: vmc linearize and analyze --config in one step; the "
+                                      "virtual model is --kv and --bv on every coordinate");
+  pose_flags_.add(*app_);
   app_->add_option("--out", out_dir_, "write CSV data, PNG and SVG plots (and their gnuplot scripts) to this folder");
   app_->add_option("--report", report_, "write one self-contained HTML page of this run (see vmc report)");
 }
@@ -123,11 +129,32 @@ std::vector<std::string> AnalyzeCommand::requirements() const {
   return names;
 }
 
+void AnalyzeCommand::applyModel(ProblemConfig& config) const {
+  if (model_.empty()) {
+    if (pose_flags_.anyGiven(*app_)) throw ParameterError("--pose/--keyframe/--joints/--frame", "need --model ROBOT.xml");
+    return;
+  }
+  if (config.mimo || config.robot)
+    throw ParameterError("--model", "and the config's [mimo] or [robot] table both give the robot: give one");
+  if (!config.virtualModelByGains())
+    throw ParameterError("--model", "needs the virtual model as --kv and --bv (stiffness and damping on every "
+                                    "coordinate, N/m and N s/m or N m/rad and N m s/rad)");
+  const std::shared_ptr<const RobotModel> model = loadMjcfModel("--model", model_);
+  const MjcfLinearization lin = linearizeMjcf(model, pose_flags_.request(model->mj()));
+  const int n = static_cast<int>(lin.coordinates.size());
+  const Eigen::MatrixXd identity = Eigen::MatrixXd::Identity(n, n);
+  const auto gain = [&](const char* key) { return std::isnan(config[key]) ? 0.0 : config[key]; };  // one alone: the other 0
+  config.mimo = MimoMatrices{lin.mass, lin.damping, lin.stiffness, gain("kv") * identity, gain("bv") * identity};
+  config.joint_kinds.clear();
+  for (bool rotary : lin.rotary) config.joint_kinds.push_back(rotary ? JointKind::rotary : JointKind::linear);
+}
+
 int AnalyzeCommand::run() {
   if (app_->count("--report")) checkReportTarget("--report", report_);
   const std::vector<std::string> required = requirements();
   FrequencyGridOptions grid = gridOptions();
-  const ProblemConfig config = flags_->resolve();
+  ProblemConfig config = flags_->resolve();
+  applyModel(config);
   const LinearVmcProblem problem = config.build();
   // Both ends resolved (defaults included) before the order is checked, so --w-max alone below the
   // default lower end is refused too.

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cli/command.hpp"
+#include "cli/mjcf_pose_flags.hpp"
 #include "cli/problem_flags.hpp"
 #include "plots/analysis_plots.hpp"
 
@@ -23,11 +24,14 @@ class AnalyzeCommand : public Command {
   FrequencyGridOptions gridOptions() const;
   std::vector<std::string> requirements() const;
   std::string name() const;
+  /// --model: the robot part of the problem linearised from the MJCF (vmc linearize in one step).
+  void applyModel(ProblemConfig& config) const;
 
   Mode mode_;
   std::unique_ptr<ProblemFlags> flags_;
   bool json_ = false;
-  std::string out_dir_, report_, require_, w_min_, w_max_, points_;
+  std::string out_dir_, report_, require_, w_min_, w_max_, points_, model_;
+  MjcfPoseFlags pose_flags_;
 };
 
 }  // namespace vmc::cli

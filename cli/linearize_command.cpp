@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/mjcf_pose_flags.hpp"
 #include "cli/vector_option.hpp"
 #include "config/problem_config.hpp"
 #include "io/checked_write.hpp"
@@ -24,22 +25,6 @@ namespace {
 
 /// The first line of every file `vmc linearize --out` writes: only such a file is replaced.
 const std::string kMarker = "# vmc linearize:";
-
-std::shared_ptr<const RobotModel> loadModel(const std::string& path) {
-  if (path.empty()) throw ParameterError("ROBOT.xml", "needs an MJCF file");
-  try {
-    return RobotModel::load(path);
-  } catch (const std::runtime_error& e) {
-    throw ParameterError("ROBOT.xml '" + path + "'", std::string("does not load: ") + e.what());
-  }
-}
-
-Eigen::Vector3d parseDirection(const std::string& token) {
-  if (token == "x") return Eigen::Vector3d::UnitX();
-  if (token == "y") return Eigen::Vector3d::UnitY();
-  if (token == "z") return Eigen::Vector3d::UnitZ();
-  throw ParameterError("--direction", "'" + token + "' is not x, y or z (world axes, e.g. --direction x,z)");
-}
 
 /// A diagonal matrix from one value (every coordinate) or one per coordinate.
 Eigen::MatrixXd diagonalOption(const std::string& field, const std::vector<double>& values, int n, const std::string& unit) {
@@ -83,15 +68,7 @@ LinearizeCommand::LinearizeCommand(CLI::App& parent) {
       "the MJCF; optionally along a frame's world directions (task-space inertia (J H^-1 J^T)^-1, with pinned "
       "sites as constraints). Prints a TOML problem with a [mimo] table that `vmc analyze --config` reads.");
   app_->add_option("model", model_, "the MJCF file (or the stem of one in models/robots, e.g. spring_turkey)")->required();
-  addVectorOption(*app_, "--pose", pose_, "qpos at which to linearise, nq comma-separated numbers (default: the model's qpos0)");
-  app_->add_option("--keyframe", keyframe_, "take the pose from this MJCF keyframe instead of --pose");
-  app_->add_option("--joints", joints_, "hinge/slide joints kept as coordinates, comma-separated (default: all; the others are locked)")
-      ->delimiter(',');
-  app_->add_option("--frame", frame_, "site or body whose origin the task coordinates follow (default: joint space)");
-  app_->add_option("--direction", directions_, "world directions of the task coordinates with --frame: x, y, z, comma-separated")
-      ->delimiter(',');
-  app_->add_option("--pin", pins_, "sites held still (feet on a rigid ground), comma-separated; needs --frame")->delimiter(',');
-  app_->add_option("--step", step_, "central-difference step of the gravity stiffness (rad or m)")->capture_default_str();
+  pose_flags_.add(*app_);
   addVectorOption(*app_, "--kv", kv_, "virtual stiffness written as vm_stiffness: one value or one per coordinate (default 0)");
   addVectorOption(*app_, "--bv", bv_, "virtual damping written as vm_damping: one value or one per coordinate (default 0)");
   app_->add_option("--out", out_, "write the TOML problem to this file instead of stdout (only a file vmc linearize wrote is replaced)");
@@ -111,24 +88,8 @@ int LinearizeCommand::run() {
         throw ParameterError("--out '" + out_ + "'", "exists and was not written by vmc linearize; it is left as it is");
     }
   }
-  const std::shared_ptr<const RobotModel> model = loadModel(model_);
-  const mjModel* m = model->mj();
-  MjcfLinearizationRequest request;
-  if (!keyframe_.empty()) {
-    if (!pose_.empty()) throw ParameterError("--keyframe", "and --pose are exclusive: give one");
-    const int key = mj_name2id(m, mjOBJ_KEY, keyframe_.c_str());
-    if (key < 0) throw ParameterError("--keyframe", "'" + keyframe_ + "' is not a keyframe of the model");
-    request.qpos = Eigen::Map<const Eigen::VectorXd>(m->key_qpos + key * m->nq, m->nq);
-  } else if (!pose_.empty()) {
-    request.qpos = requireCount("--pose", pose_, m->nq, {-1e3, 1e3, false, false, false, "rad or m"});
-  } else {
-    request.qpos = Eigen::Map<const Eigen::VectorXd>(m->qpos0, m->nq);
-  }
-  request.joints = joints_;
-  request.frame = frame_;
-  request.pinned_sites = pins_;
-  request.step = step_;
-  for (const std::string& d : directions_) request.directions.push_back(parseDirection(d));
+  const std::shared_ptr<const RobotModel> model = loadMjcfModel("ROBOT.xml", model_);
+  const MjcfLinearizationRequest request = pose_flags_.request(model->mj());
   const MjcfLinearization lin = linearizeMjcf(model, request);
   const int n = static_cast<int>(lin.coordinates.size());
   const std::string unit_k = lin.rotary[0] ? "N m/rad" : "N/m", unit_b = lin.rotary[0] ? "N m s/rad" : "N s/m";

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cli/command.hpp"
+#include "cli/mjcf_pose_flags.hpp"
 
 namespace vmc::cli {
 
@@ -16,10 +17,9 @@ class LinearizeCommand : public Command {
   int run() override;
 
  private:
-  std::string model_, keyframe_, frame_, out_;
-  std::vector<double> pose_, kv_, bv_;
-  std::vector<std::string> joints_, directions_, pins_;
-  double step_ = 1e-6;
+  std::string model_, out_;
+  std::vector<double> kv_, bv_;
+  MjcfPoseFlags pose_flags_;
   bool json_ = false;
 };
 

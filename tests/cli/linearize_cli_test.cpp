@@ -56,6 +56,33 @@ TEST(LinearizeCli, WritesAProblemThatAnalyzeReads) {
   fs::remove_all(dir);
 }
 
+// `vmc analyze --model` is `vmc linearize` then `analyze --config` in one step: the same verdict,
+// margins and poles; the hinge joints' units are rotary (the TOML carries no joint_kind).
+TEST(LinearizeCli, AnalyzeModelIsLinearizeThenAnalyzeInOneStep) {
+  const fs::path dir = cli_test::scratch("analyze-model");
+  fs::create_directories(dir);
+  const fs::path toml = dir / "arm.toml";
+  ASSERT_EQ(vmc("linearize double_pendulum --pose=0.3,0.9 --kv 50 --bv 5 --out " + toml.string()).exit_code, 0);
+  const auto two_steps = vmc("analyze --config " + toml.string() + " --ks 300 --wn 60 --json");
+  const auto one_step = vmc("analyze --model double_pendulum --pose=0.3,0.9 --kv 50 --bv 5 --ks 300 --wn 60 --json");
+  ASSERT_EQ(two_steps.exit_code, 0) << two_steps.err;
+  ASSERT_EQ(one_step.exit_code, 0) << one_step.err;
+  nlohmann::json a = nlohmann::json::parse(two_steps.out), b = nlohmann::json::parse(one_step.out);
+  EXPECT_EQ(b["joint_units"]["stiffness"], "N m/rad") << b["joint_units"];
+  for (const char* key : {"small_gain", "passivity", "poles", "zeros", "verdict", "spreads", "checks"}) {
+    ASSERT_TRUE(a.contains(key)) << key;
+    EXPECT_EQ(a[key], b[key]) << key;
+  }
+  // Without the virtual model, with a robot given twice, or pose flags without --model: exit 2.
+  for (const std::string& bad : std::vector<std::string>{"analyze --model double_pendulum", "analyze --model double_pendulum --kv 5 --config " + toml.string(),
+                                "analyze --pose=0.3,0.9 --kv 5", "analyze --model no_such_robot --kv 5"}) {
+    const auto r = vmc(bad);
+    EXPECT_EQ(r.exit_code, 2) << bad;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << bad << ": " << r.err;
+  }
+  fs::remove_all(dir);
+}
+
 TEST(LinearizeCli, SpringTurkeyDoubleSupportAlongZ) {
   const auto r = vmc("linearize spring_turkey --keyframe crouch_52cm --frame torso --direction z --pin left_foot,right_foot "
                      "--joints root_x,root_z,root_pitch,left_hip,left_knee,right_hip,right_knee --json");
