@@ -49,14 +49,14 @@ target_link_libraries(vmc_io PUBLIC Eigen3::Eigen)
 
 # Linear-systems core and the chapter 6-8 realisability analysis.
 add_library(vmc_analysis
-  analysis/lti/polynomial.cpp
-  analysis/lti/eigenvalues.cpp
-  analysis/lti/on_axis_polynomials.cpp
-  analysis/lti/hinf_norm.cpp
-  analysis/lti/transfer_function.cpp
-  analysis/lti/state_space.cpp
-  analysis/lti/frequency_response.cpp
-  analysis/lti/time_response.cpp
+  lti/polynomial.cpp
+  lti/eigenvalues.cpp
+  lti/on_axis_polynomials.cpp
+  lti/hinf_norm.cpp
+  lti/transfer_function.cpp
+  lti/state_space.cpp
+  lti/frequency_response.cpp
+  lti/time_response.cpp
   analysis/realisability/linear_vmc_system.cpp
   analysis/realisability/frequency_search.cpp
   analysis/realisability/prepared_problem.cpp
@@ -73,7 +73,7 @@ add_library(vmc_analysis
   models/actuators/actuator.cpp
   models/actuators/actuator_bandwidth.cpp
   models/linear/joint_units.cpp
-  analysis/lti/state_space_to_tf.cpp
+  lti/state_space_to_tf.cpp
   models/linear/linear_vmc_problem.cpp
   models/linear/chapter8.cpp
 )
@@ -86,7 +86,7 @@ target_link_libraries(vmc_analysis PUBLIC Eigen3::Eigen)
 find_library(VMC_LAPACKE_LIBRARY lapacke)
 find_library(VMC_OPENBLAS_LIBRARY openblas)
 if(VMC_LAPACKE_LIBRARY AND VMC_OPENBLAS_LIBRARY)
-  set_source_files_properties(analysis/lti/frequency_response.cpp analysis/lti/eigenvalues.cpp
+  set_source_files_properties(lti/frequency_response.cpp lti/eigenvalues.cpp
                               PROPERTIES COMPILE_DEFINITIONS VMC_HAVE_LAPACKE)
   target_link_libraries(vmc_analysis PUBLIC ${VMC_LAPACKE_LIBRARY} ${VMC_OPENBLAS_LIBRARY})
 endif()

@@ -16,7 +16,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "analysis/lti/frequency_response.hpp"
+#include "lti/frequency_response.hpp"
 #include "analysis/realisability/closed_loop.hpp"
 #include "analysis/realisability/linear_vmc_system.hpp"
 #include "analysis/realisability/prepared_problem.hpp"

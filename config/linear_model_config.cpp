@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "analysis/lti/state_space_to_tf.hpp"
+#include "lti/state_space_to_tf.hpp"
 #include "config/toml_reader.hpp"
 #include "models/parameter_error.hpp"
 

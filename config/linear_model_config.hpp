@@ -13,7 +13,7 @@
 
 #include <toml++/toml.h>
 
-#include "analysis/lti/transfer_function.hpp"
+#include "lti/transfer_function.hpp"
 #include "models/linear/linear_vmc_problem.hpp"
 
 namespace vmc {

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "analysis/lti/frequency_response.hpp"
-#include "analysis/lti/time_response.hpp"
+#include "lti/frequency_response.hpp"
+#include "lti/time_response.hpp"
 #include "analysis/realisability/closed_loop.hpp"
 #include "analysis/realisability/linear_vmc_system.hpp"
 #include "plots/plot_writer.hpp"

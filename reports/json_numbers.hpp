@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "analysis/lti/polynomial.hpp"
+#include "lti/polynomial.hpp"
 
 namespace vmc {
 

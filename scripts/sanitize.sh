@@ -21,6 +21,11 @@ mpi_tests="^SweepCommand\.(TwoThreadsAndTwoMpiRanksWriteIdenticalFiles|MpiRanksT
 # The quadruped's acceptance executable (label acceptance: six 80 s trots and bisections, 5 CPU
 # minutes in Release under load) is left out here: its code paths are the ones the fast quadruped tests run
 # under the sanitizers, and instrumented it would add a quarter of an hour to CI for no new path.
-ctest --test-dir build-sanitize --output-on-failure -j "$(nproc)" -E "${mpi_tests}" -LE acceptance
+# SimTune.RobustWalkingGainsHoldOverEveryPerturbation (a tune of nine 5 s walks per evaluation, 22 s
+# in Release) passes its 300 s limit only uninstrumented; its paths (sim tuning, perturbations) run
+# under the sanitizers in SimTune.HeightTrackingImprovesWhileStillWalking and
+# SimSweep.PerturbationsGiveTheWorstCaseOverTheirRuns.
+long_tests="^SimTune\.RobustWalkingGainsHoldOverEveryPerturbation\$"
+ctest --test-dir build-sanitize --output-on-failure -j "$(nproc)" -E "${mpi_tests}|${long_tests}" -LE acceptance
 ASAN_OPTIONS="${ASAN_OPTIONS/detect_leaks=1/detect_leaks=0}" \
   ctest --test-dir build-sanitize --output-on-failure -R "${mpi_tests}"

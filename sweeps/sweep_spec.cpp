@@ -9,7 +9,7 @@
 
 #include <toml++/toml.h>
 
-#include "analysis/lti/frequency_response.hpp"
+#include "lti/frequency_response.hpp"
 #include "config/toml_reader.hpp"
 #include "models/parameter_error.hpp"
 #include "sweeps/analyze_job.hpp"

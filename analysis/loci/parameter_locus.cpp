@@ -5,7 +5,7 @@
 #include <numeric>
 #include <stdexcept>
 
-#include "analysis/lti/eigenvalues.hpp"
+#include "lti/eigenvalues.hpp"
 #include "models/parameter_error.hpp"
 
 namespace vmc {

@@ -6,7 +6,7 @@
 
 #include <unsupported/Eigen/MatrixFunctions>
 
-#include "analysis/lti/state_space.hpp"
+#include "lti/state_space.hpp"
 
 namespace vmc {
 

@@ -11,7 +11,7 @@
 // det(diag(den_i) (M s^2 + D s + K) + diag(num_G_i) VM - diag(num_Z_i)), the generalised
 // characteristic polynomial of eq 8.9 (with +k_s, see linear_vmc_system.hpp).
 
-#include "analysis/lti/state_space.hpp"
+#include "lti/state_space.hpp"
 #include "models/linear/linear_vmc_problem.hpp"
 
 namespace vmc {

@@ -5,7 +5,7 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "analysis/lti/frequency_response.hpp"
+#include "lti/frequency_response.hpp"
 #include "analysis/realisability/prepared_problem.hpp"
 
 namespace vmc {

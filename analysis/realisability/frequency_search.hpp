@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-#include "analysis/lti/polynomial.hpp"
+#include "lti/polynomial.hpp"
 #include "models/linear/linear_vmc_problem.hpp"
 
 namespace vmc {

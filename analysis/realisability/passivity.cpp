@@ -6,8 +6,8 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "analysis/lti/frequency_response.hpp"
-#include "analysis/lti/on_axis_polynomials.hpp"
+#include "lti/frequency_response.hpp"
+#include "lti/on_axis_polynomials.hpp"
 #include "analysis/realisability/closed_loop.hpp"
 #include "analysis/realisability/linear_vmc_system.hpp"
 #include "analysis/realisability/prepared_problem.hpp"

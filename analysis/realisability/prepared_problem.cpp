@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "analysis/lti/eigenvalues.hpp"
+#include "lti/eigenvalues.hpp"
 
 #include "analysis/realisability/closed_loop.hpp"
 

@@ -19,8 +19,8 @@
 #include <optional>
 #include <vector>
 
-#include "analysis/lti/on_axis_polynomials.hpp"
-#include "analysis/lti/state_space.hpp"
+#include "lti/on_axis_polynomials.hpp"
+#include "lti/state_space.hpp"
 #include "analysis/realisability/frequency_search.hpp"
 #include "models/linear/linear_vmc_problem.hpp"
 

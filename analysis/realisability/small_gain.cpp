@@ -5,9 +5,9 @@
 #include <optional>
 #include <stdexcept>
 
-#include "analysis/lti/frequency_response.hpp"
-#include "analysis/lti/hinf_norm.hpp"
-#include "analysis/lti/on_axis_polynomials.hpp"
+#include "lti/frequency_response.hpp"
+#include "lti/hinf_norm.hpp"
+#include "lti/on_axis_polynomials.hpp"
 #include "analysis/realisability/closed_loop.hpp"
 #include "analysis/realisability/linear_vmc_system.hpp"
 #include "analysis/realisability/prepared_problem.hpp"

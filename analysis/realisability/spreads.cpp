@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "analysis/lti/frequency_response.hpp"
+#include "lti/frequency_response.hpp"
 #include "analysis/realisability/linear_vmc_system.hpp"
 #include "analysis/realisability/prepared_problem.hpp"
 #include "models/parameter_error.hpp"

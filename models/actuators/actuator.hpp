@@ -11,7 +11,7 @@
 
 #include <string>
 
-#include "analysis/lti/transfer_function.hpp"
+#include "lti/transfer_function.hpp"
 
 namespace vmc {
 

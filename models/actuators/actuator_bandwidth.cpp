@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "analysis/lti/on_axis_polynomials.hpp"
+#include "lti/on_axis_polynomials.hpp"
 
 namespace vmc {
 

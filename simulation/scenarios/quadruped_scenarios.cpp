@@ -142,7 +142,7 @@ Eigen::VectorXd standingPose(double height_m, double sink_m) {
   const double reach = height_m - kGeometry.h - kGeometry.a0;  // a1 c1 + a2 c12 with the foot under the hip
   const double hip = -std::acos(reach / (kGeometry.a1 + kGeometry.a2));
   Eigen::VectorXd q(19);
-  q << 0.0, 0.0, height_m + kFootRadiusM - sink_m, 1.0, 0.0, 0.0, 0.0;
+  q.head<7>() << 0.0, 0.0, height_m + kFootRadiusM - sink_m, 1.0, 0.0, 0.0, 0.0;
   for (int leg = 0; leg < 4; ++leg) q.segment<3>(7 + 3 * leg) = Eigen::Vector3d(0.0, hip, -2.0 * hip);
   return q;
 }

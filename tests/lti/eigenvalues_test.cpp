@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "analysis/lti/eigenvalues.hpp"
+#include "lti/eigenvalues.hpp"
 #include "analysis/realisability/closed_loop.hpp"
 #include "analysis/realisability/prepared_problem.hpp"
 #include "models/linear/chapter8.hpp"

@@ -1,7 +1,7 @@
 // Tests of frequency responses: the Hessenberg-based evaluator against a dense LU solve and closed
 // forms, logspace grids, singular values of matrices with known SVDs, and Bode magnitude/phase.
 
-#include "analysis/lti/frequency_response.hpp"
+#include "lti/frequency_response.hpp"
 
 #include <cmath>
 #include <random>

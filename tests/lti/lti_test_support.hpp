@@ -14,8 +14,8 @@
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 
-#include "analysis/lti/polynomial.hpp"
-#include "analysis/lti/state_space.hpp"
+#include "lti/polynomial.hpp"
+#include "lti/state_space.hpp"
 
 namespace vmc::lti_test {
 

@@ -1,7 +1,7 @@
 // Tests of vmc::Polynomial: coefficient arithmetic against hand expansions, Horner evaluation,
 // roots, Euclidean division, derivative and trimming.
 
-#include "analysis/lti/polynomial.hpp"
+#include "lti/polynomial.hpp"
 
 #include <random>
 #include <stdexcept>

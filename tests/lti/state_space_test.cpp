@@ -1,7 +1,7 @@
 // Tests of vmc::StateSpace: realisations of transfer functions, interconnections checked
 // pointwise against the corresponding matrix formulas, poles, invariant zeros and validation.
 
-#include "analysis/lti/state_space.hpp"
+#include "lti/state_space.hpp"
 
 #include <random>
 #include <stdexcept>

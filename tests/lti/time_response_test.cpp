@@ -1,7 +1,7 @@
 // Tests of impulse and step responses against closed-form solutions of first- and second-order
 // systems, and of the final value against the DC gain.
 
-#include "analysis/lti/time_response.hpp"
+#include "lti/time_response.hpp"
 
 #include <cmath>
 #include <random>

@@ -2,7 +2,7 @@
 // values, exact denominators for shared-denominator sums (VM' = G VM - Z), cancellation of
 // common factors, poles/zeros and relative degree.
 
-#include "analysis/lti/transfer_function.hpp"
+#include "lti/transfer_function.hpp"
 
 #include <cmath>
 #include <random>

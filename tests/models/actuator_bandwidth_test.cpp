@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "analysis/lti/state_space_to_tf.hpp"
+#include "lti/state_space_to_tf.hpp"
 #include "models/actuators/actuator_bandwidth.hpp"
 
 namespace vmc {

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "analysis/lti/frequency_response.hpp"
+#include "lti/frequency_response.hpp"
 #include "analysis/realisability/frequency_search.hpp"
 #include "analysis/realisability/passivity.hpp"
 #include "analysis/realisability/prepared_problem.hpp"

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "analysis/lti/frequency_response.hpp"
+#include "lti/frequency_response.hpp"
 #include "analysis/loci/parameter_locus.hpp"
 #include "analysis/realisability/passivity.hpp"
 #include "models/linear/chapter8.hpp"

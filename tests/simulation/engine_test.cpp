@@ -7,7 +7,7 @@
 
 #include "simulation_test_support.hpp"
 
-#include "analysis/lti/frequency_response.hpp"
+#include "lti/frequency_response.hpp"
 #include "simulation/engine/simulator.hpp"
 
 namespace vmc {

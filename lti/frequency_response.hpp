@@ -10,8 +10,8 @@
 
 #include <Eigen/Dense>
 
-#include "analysis/lti/state_space.hpp"
-#include "analysis/lti/transfer_function.hpp"
+#include "lti/state_space.hpp"
+#include "lti/transfer_function.hpp"
 
 namespace vmc {
 

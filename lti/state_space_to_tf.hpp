@@ -6,8 +6,8 @@
 // so num = C adj(sI - A) B + D det(sI - A). Meant for the small models users type into a config
 // (a handful of states); no pole-zero cancellation is attempted.
 
-#include "analysis/lti/state_space.hpp"
-#include "analysis/lti/transfer_function.hpp"
+#include "lti/state_space.hpp"
+#include "lti/transfer_function.hpp"
 
 namespace vmc {
 

@@ -1,6 +1,6 @@
-#include "analysis/lti/polynomial.hpp"
+#include "lti/polynomial.hpp"
 
-#include "analysis/lti/eigenvalues.hpp"
+#include "lti/eigenvalues.hpp"
 
 #include <algorithm>
 #include <cmath>

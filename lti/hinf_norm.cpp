@@ -1,12 +1,12 @@
-#include "analysis/lti/hinf_norm.hpp"
+#include "lti/hinf_norm.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include <Eigen/Eigenvalues>
 
-#include "analysis/lti/eigenvalues.hpp"
-#include "analysis/lti/frequency_response.hpp"
+#include "lti/eigenvalues.hpp"
+#include "lti/frequency_response.hpp"
 
 namespace vmc {
 

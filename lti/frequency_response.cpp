@@ -1,6 +1,6 @@
-#include "analysis/lti/frequency_response.hpp"
+#include "lti/frequency_response.hpp"
 
-#include "analysis/lti/on_axis_polynomials.hpp"
+#include "lti/on_axis_polynomials.hpp"
 
 #include <cmath>
 #include <stdexcept>

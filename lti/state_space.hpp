@@ -5,7 +5,7 @@
 
 #include <Eigen/Dense>
 
-#include "analysis/lti/transfer_function.hpp"
+#include "lti/transfer_function.hpp"
 
 namespace vmc {
 

@@ -1,4 +1,4 @@
-#include "analysis/lti/eigenvalues.hpp"
+#include "lti/eigenvalues.hpp"
 
 #include <algorithm>
 #include <cmath>

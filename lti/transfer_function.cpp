@@ -1,4 +1,4 @@
-#include "analysis/lti/transfer_function.hpp"
+#include "lti/transfer_function.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -6,7 +6,7 @@
 
 #include <Eigen/Dense>
 
-#include "analysis/lti/state_space.hpp"
+#include "lti/state_space.hpp"
 
 namespace vmc {
 

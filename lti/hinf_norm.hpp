@@ -10,7 +10,7 @@
 // H(gamma) bracket the intervals where sigma_max > gamma; the new lower bound is the largest
 // sigma_max at their midpoints. None: gamma_lb is the peak to within tol. Quadratic convergence.
 
-#include "analysis/lti/state_space.hpp"
+#include "lti/state_space.hpp"
 
 namespace vmc {
 

@@ -1,4 +1,4 @@
-#include "analysis/lti/state_space_to_tf.hpp"
+#include "lti/state_space_to_tf.hpp"
 
 #include <stdexcept>
 

@@ -10,7 +10,7 @@
 
 #include <vector>
 
-#include "analysis/lti/polynomial.hpp"
+#include "lti/polynomial.hpp"
 
 namespace vmc {
 

@@ -1,4 +1,4 @@
-#include "analysis/lti/time_response.hpp"
+#include "lti/time_response.hpp"
 
 #include <stdexcept>
 

@@ -1,4 +1,4 @@
-#include "analysis/lti/on_axis_polynomials.hpp"
+#include "lti/on_axis_polynomials.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "analysis/lti/state_space.hpp"
+#include "lti/state_space.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -6,7 +6,7 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "analysis/lti/eigenvalues.hpp"
+#include "lti/eigenvalues.hpp"
 
 namespace vmc {
 

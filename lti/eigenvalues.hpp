@@ -17,7 +17,7 @@
 
 #include <Eigen/Dense>
 
-#include "analysis/lti/polynomial.hpp"
+#include "lti/polynomial.hpp"
 
 namespace vmc {
 
