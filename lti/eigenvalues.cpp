@@ -159,10 +159,14 @@ Complex polishRoot(const Polynomial& p, Complex estimate, double guard_distance)
     }
     if (value == LongComplex(0.0L)) break;
     if (slope == LongComplex(0.0L)) return estimate;
-    const LongComplex step = value / slope;
+    // value / slope and the tests below in squared magnitudes: the library's complex division and
+    // hypot for long double (overflow-safe, which these O(1)-scaled roots do not need) were a
+    // tenth of a chapter-8 analysis.
+    const LongComplex step = value * std::conj(slope) / std::norm(slope);
     s -= step;
-    if (std::abs(s - start) > 0.25L * guard_distance) return estimate;
-    if (std::abs(step) <= 8.0L * kLongEps * std::abs(s)) break;
+    const long double guard = 0.25L * guard_distance, tolerance = 8.0L * kLongEps;
+    if (std::norm(s - start) > guard * guard) return estimate;
+    if (std::norm(step) <= tolerance * tolerance * std::norm(s)) break;
   }
   return {static_cast<double>(s.real()), static_cast<double>(s.imag())};
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace vmc {
 
@@ -57,13 +58,80 @@ std::vector<double> positiveRealRoots(const Polynomial& p, double imag_tol) {
   return out;
 }
 
+namespace {
+/// p without its factor x^k (roots at 0, not positive): the same signs on x > 0, and p(0) != 0.
+Polynomial withoutRootsAtZero(const Polynomial& p) {
+  const std::vector<double>& c = p.coefficients();
+  size_t first = 0;
+  while (first < c.size() && c[first] == 0.0) ++first;
+  return Polynomial(std::vector<double>(c.begin() + static_cast<long>(first), c.end()));
+}
+
+int signAt(const Polynomial& p, double x) {
+  const double v = std::isinf(x) ? p.leading() : p(x);  // at infinity, the leading coefficient's sign
+  return (v > 0.0) - (v < 0.0);
+}
+
+/// The root of p inside (lo, hi), where p is monotone and changes sign (hi may be infinite).
+double rootInMonotoneBracket(const Polynomial& p, double lo, double hi) {
+  const int sign_lo = signAt(p, lo);
+  if (std::isinf(hi)) {  // a finite upper end: p keeps its sign at infinity, so double until it shows
+    hi = std::max(2.0 * lo, 1.0);
+    while (signAt(p, hi) == sign_lo && hi < 1e300) hi *= 2.0;
+  }
+  // Newton from the bracket's middle in log(x) (the brackets span decades), bisecting whenever a step
+  // would leave the bracket; the bracket shrinks at every evaluation.
+  const std::vector<double>& c = p.coefficients();
+  double x = lo > 0.0 ? std::sqrt(lo * hi) : 0.5 * hi;
+  for (int it = 0; it < 200; ++it) {
+    double value = 0.0, slope = 0.0;  // p(x) and p'(x) in one Horner pass
+    for (size_t k = c.size(); k-- > 0;) slope = slope * x + value, value = value * x + c[k];
+    const int sign = (value > 0.0) - (value < 0.0);
+    if (sign == 0) return x;
+    (sign == sign_lo ? lo : hi) = x;
+    double next = slope != 0.0 ? x - value / slope : 0.5 * (lo + hi);
+    if (!(next > lo && next < hi)) next = lo > 0.0 && hi / lo > 4.0 ? std::sqrt(lo * hi) : 0.5 * (lo + hi);
+    if (std::abs(next - x) <= 4.0 * std::numeric_limits<double>::epsilon() * x || hi - lo <= 4.0 * std::numeric_limits<double>::epsilon() * hi)
+      return next;
+    x = next;
+  }
+  return x;
+}
+
+/// Sign changes of p in (0, infinity), ascending; p(0) != 0.
+std::vector<double> signChanges(const Polynomial& p) {
+  if (p.degree() < 1) return {};
+  if (p.degree() == 1) {
+    const double x = -p[0] / p[1];
+    return x > 0.0 ? std::vector<double>{x} : std::vector<double>{};
+  }
+  // p' may vanish at 0; its sign changes on x > 0 still split (0, inf) into pieces where p is monotone.
+  std::vector<double> bounds{0.0};
+  for (double x : signChanges(withoutRootsAtZero(p.derivative()))) bounds.push_back(x);
+  bounds.push_back(std::numeric_limits<double>::infinity());
+  std::vector<double> roots;
+  for (size_t i = 0; i + 1 < bounds.size(); ++i) {
+    const double lo = bounds[i], hi = bounds[i + 1];
+    const int sign_lo = signAt(p, lo), sign_hi = signAt(p, hi);
+    if (sign_lo == 0) {  // exactly 0 where p' changes sign: a multiple root, reported as a candidate
+      roots.push_back(lo);
+      continue;
+    }
+    if (sign_lo * sign_hi < 0) roots.push_back(rootInMonotoneBracket(p, lo, hi));
+  }
+  return roots;
+}
+}  // namespace
+
+std::vector<double> positiveSignChanges(const Polynomial& p) { return signChanges(withoutRootsAtZero(p)); }
+
 std::vector<double> stationaryPoints(const Polynomial& n, const Polynomial& d) {
   // n'd - nd' cancels in its leading coefficient whenever deg n = deg d (exactly, in exact
   // arithmetic): a round-off residue there would be a spurious huge root that also spoils the
   // others. Each coefficient that is round-off against the terms that formed it is set to zero.
   const Polynomial nd = n.derivative(), dd = d.derivative();
   const Polynomial scale = absoluteCoefficients(nd) * absoluteCoefficients(d) + absoluteCoefficients(n) * absoluteCoefficients(dd);
-  return positiveRealRoots(withoutRoundOff(nd * d - n * dd, scale));
+  return positiveSignChanges(withoutRoundOff(nd * d - n * dd, scale));
 }
 
 double rationalAtZero(const Polynomial& n, const Polynomial& d) {

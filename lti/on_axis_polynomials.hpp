@@ -47,7 +47,18 @@ Polynomial absoluteCoefficients(const Polynomial& a);
 /// The real roots of p in (0, infinity), sorted (a root counts as real when |Im| <= imag_tol |root|).
 std::vector<double> positiveRealRoots(const Polynomial& p, double imag_tol = 1e-7);
 
-/// Where n(x)/d(x) can have an interior extremum on x > 0: the positive real roots of n'd - nd'.
+/// The x > 0 where p changes sign, sorted: its real positive roots of odd multiplicity, without
+/// eigenvalues. Each is bracketed between consecutive sign changes of p' (found the same way, down
+/// to degree 1), where p is monotone, and refined by Newton's method kept inside the bracket, to
+/// full precision. Roots of even multiplicity (p touches 0 without crossing) are not reported: an
+/// extremum of n/d or a band edge of Re Y is a sign change, and a tangency is neither. In floating
+/// point a tangency may dip below 0 by round-off; then both ends of the dip are reported, within
+/// sqrt(eps) of the root, as the companion route reports a nearly real pair: the callers treat
+/// every root as a candidate and read the function itself there. Replaces companion
+/// eigenvalues where only these are wanted: those were a third of an analysis point's CPU.
+std::vector<double> positiveSignChanges(const Polynomial& p);
+
+/// Where n(x)/d(x) can have an interior extremum on x > 0: where n'd - nd' changes sign.
 std::vector<double> stationaryPoints(const Polynomial& n, const Polynomial& d);
 
 /// n/d and its limit as x -> 0+ (common factors x^k removed) and as x -> infinity.

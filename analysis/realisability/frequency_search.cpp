@@ -78,15 +78,21 @@ FrequencyRange defaultSearchRange(const std::vector<Complex>& roots) {
 
 std::vector<double> searchGrid(const FrequencyRange& range, const std::vector<Complex>& roots, int base_points) {
   std::vector<double> grid = logspace(range.lo_rad_s, range.hi_rad_s, base_points);
-  grid.reserve(grid.size() + 17 * roots.size());
-  for (const Complex& r : roots) {
-    const double w0 = std::abs(r);
-    if (w0 < 1e-12) continue;
-    const double zeta = std::max(-r.real() / w0, 1e-9);
+  // A root's 17 points depend on |r| and Re r only: a conjugate pair, or a root that several of the
+  // problem's polynomials share, gives the same points, so each (|r|, Re r) is seeded once.
+  std::vector<std::pair<double, double>> seeds;  // (w0, Re r)
+  seeds.reserve(roots.size());
+  for (const Complex& r : roots)
+    if (std::abs(r) >= 1e-12) seeds.emplace_back(std::abs(r), r.real());
+  std::sort(seeds.begin(), seeds.end());
+  seeds.erase(std::unique(seeds.begin(), seeds.end()), seeds.end());
+  grid.reserve(grid.size() + 17 * seeds.size());
+  for (const auto& [w0, re] : seeds) {
+    const double zeta = std::max(-re / w0, 1e-9);
     const double width = std::min(std::abs(zeta), 0.5);
     // A root on the imaginary axis (a marginally stable loop, zeta_v = 0) is a frequency where the
     // response is infinite: bracket it, never evaluate on it.
-    const bool on_axis = std::abs(r.real()) <= 1e-12 * w0;
+    const bool on_axis = std::abs(re) <= 1e-12 * w0;
     for (int k = -8; k <= 8; ++k) {
       if (k == 0 && on_axis) continue;
       const double w = w0 * (1.0 + k * width / 4.0);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include <Eigen/Eigenvalues>
@@ -106,7 +107,7 @@ std::vector<std::pair<double, double>> bandsBetweenEdges(const std::vector<doubl
 }
 
 std::vector<std::pair<double, double>> exactSisoBands(const PreparedProblem& pp) {
-  const std::vector<double> edges = positiveRealRoots(Polynomial(realPartNumeratorCoefficients(pp.siso())));
+  const std::vector<double> edges = positiveSignChanges(Polynomial(realPartNumeratorCoefficients(pp.siso())));
   return bandsBetweenEdges(edges, pp.characteristicFrequency(), [&pp](double w) { return normalizedAt(pp, w); });
 }
 
@@ -169,27 +170,44 @@ std::vector<std::pair<double, double>> clipTo(std::vector<std::pair<double, doub
   return clipped;
 }
 
-/// min over 0 <= w <= w_env of 2 Re Y(jw) for one joint: 2 Re Y = 2 N(x) / |P|^2(x), x = w^2
-/// (on_axis_polynomials.hpp), so the candidates are x = 0, x_env or infinity and the stationary points.
-Extremum sisoMinEigenvalue(const PreparedProblem& pp, double w_env) {
-  const SisoPolynomials& poly = pp.siso();
-  const double w_c = pp.characteristicFrequency();
-  const Polynomial numerator =
-      realPartOfProductOnAxis(scaledArgument(Polynomial::s() * poly.actuator_den, w_c), scaledArgument(poly.actual, w_c));
-  const Polynomial denominator = squaredMagnitudeOnAxis(scaledArgument(poly.actual, w_c));
-  // The scaled polynomials are the same functions of w: Re Y(jw) = numerator(x) / denominator(x) exactly.
-  Extremum best{0.0, 2.0 * rationalAtZero(numerator, denominator)};
-  const auto consider = [&best](double w, double value) {
-    if (value < best.value) best = {w, value};
-  };
-  for (double x : stationaryPoints(numerator, denominator)) {
-    const double w = w_c * std::sqrt(x);
-    if (w <= w_env) consider(w, 2.0 * sisoAdmittance(poly, w).real());
+/// 2 Re Y(jw) of one joint as an exact rational function of x = w^2 (on_axis_polynomials.hpp):
+/// 2 Re Y = 2 N(x) / |P|^2(x), with the stationary points found once, so that its minimum over
+/// any range is exact: the range's ends (w = 0 and w = infinity as limits) and the stationary
+/// points inside are the only candidates.
+class SisoHermitianPart {
+ public:
+  explicit SisoHermitianPart(const PreparedProblem& pp)
+      : poly_(pp.siso()),
+        numerator_(realPartOfProductOnAxis(scaledArgument(Polynomial::s() * poly_.actuator_den, pp.characteristicFrequency()),
+                                           scaledArgument(poly_.actual, pp.characteristicFrequency()))),
+        denominator_(squaredMagnitudeOnAxis(scaledArgument(poly_.actual, pp.characteristicFrequency()))) {
+    // The scaled polynomials are the same functions of w: Re Y(jw) = numerator(x) / denominator(x) exactly.
+    for (double x : stationaryPoints(numerator_, denominator_)) stationary_w_.push_back(pp.characteristicFrequency() * std::sqrt(x));
   }
-  if (std::isfinite(w_env)) consider(w_env, 2.0 * sisoAdmittance(poly, w_env).real());
-  else consider(HUGE_VAL, 2.0 * rationalAtInfinity(numerator, denominator));
-  return best;
-}
+
+  Extremum minimum(double lo, double hi) const {
+    Extremum best{lo, at(lo)};
+    const auto consider = [&best](double w, double value) {
+      if (value < best.value) best = {w, value};
+    };
+    for (double w : stationary_w_)
+      if (w >= lo && w <= hi) consider(w, at(w));
+    consider(hi, at(hi));
+    return best;
+  }
+
+ private:
+  double at(double w) const {
+    if (w == 0.0) return 2.0 * rationalAtZero(numerator_, denominator_);
+    if (std::isinf(w)) return 2.0 * rationalAtInfinity(numerator_, denominator_);
+    const double value = 2.0 * sisoAdmittance(poly_, w).real();
+    return std::isfinite(value) ? value : -HUGE_VAL;  // a pole of CL' on the axis
+  }
+
+  const SisoPolynomials& poly_;
+  Polynomial numerator_, denominator_;
+  std::vector<double> stationary_w_;
+};
 
 /// The bounded search range of the grid test: the problem's, clipped to w_env (three decades kept).
 FrequencyRange boundedRange(const PreparedProblem& pp, double w_env) {
@@ -237,11 +255,11 @@ int structuralDegree(const SisoPolynomials& poly, const LinearVmcProblem& p) {
   return std::max(trimmedDegree(realPartNumeratorCoefficients(poly)), trimmedDegree(realPartNumeratorCoefficients(perturbed)));
 }
 
-/// min over [0, 1] of a real polynomial: endpoints and the real roots of its derivative inside.
+/// min over [0, 1] of a real polynomial: endpoints and the sign changes of its derivative inside.
 double minOnUnitInterval(const Polynomial& q) {
   double m = std::min(q(0.0), q(1.0));
-  for (const Complex& r : q.derivative().roots())
-    if (std::abs(r.imag()) <= 1e-9 && r.real() > 0.0 && r.real() < 1.0) m = std::min(m, q(r.real()));
+  for (double x : positiveSignChanges(q.derivative()))
+    if (x < 1.0) m = std::min(m, q(x));
   return m;
 }
 
@@ -310,14 +328,15 @@ PassivityResult passivityTest(const PreparedProblem& pp, double w_env) {
   r.w_env_rad_s = w_env;
   r.stable = isStable(pp.actualPoles());
   r.tolerance = kRoundOff;
-  const Extremum lowest = pp.isSiso() ? sisoMinEigenvalue(pp, w_env) : gridMinEigenvalue(pp, w_env);
+  const FrequencyRange range = boundedRange(pp, w_env);
+  const std::optional<SisoHermitianPart> siso = pp.isSiso() ? std::optional<SisoHermitianPart>(pp) : std::nullopt;
+  const Extremum lowest = siso ? siso->minimum(0.0, w_env) : gridMinEigenvalue(pp, w_env);
   r.min_eig = lowest.value;
   r.min_eig_w_rad_s = lowest.w_rad_s;
   r.fail_bands = clipTo(failBands(pp), w_env);
   r.pass = r.stable && r.fail_bands.empty();
   // Several joints: the grid minimum above is already over the bounded range.
-  const Extremum bounded = pp.isSiso() ? gridMinEigenvalue(pp, w_env) : lowest;
-  const FrequencyRange range = boundedRange(pp, w_env);
+  const Extremum bounded = siso ? siso->minimum(range.lo_rad_s, range.hi_rad_s) : lowest;
   r.bounded_lo_rad_s = range.lo_rad_s, r.bounded_hi_rad_s = range.hi_rad_s;
   r.bounded_min_eig = bounded.value;
   r.bounded_min_eig_w_rad_s = bounded.w_rad_s;
