@@ -121,11 +121,15 @@ PreparedProblem::PreparedProblem(const LinearVmcProblem& p) : problem_(p) {
     append(roots_, virtualModelZeros(problem_));
   }
   range_ = defaultSearchRange(roots_);
-  grid_ = vmc::searchGrid(range_, roots_);
   double lo = HUGE_VAL, hi = 0.0;
   for (const Complex& r : roots_)
     if (std::abs(r) > 1e-12) lo = std::min(lo, std::abs(r)), hi = std::max(hi, std::abs(r));
   w_c_ = hi > 0.0 ? std::sqrt(lo * hi) : 1.0;
+}
+
+const std::vector<double>& PreparedProblem::searchGrid() const {
+  std::call_once(grid_once_, [this] { grid_ = vmc::searchGrid(range_, roots_); });
+  return grid_;
 }
 
 double maxRealPart(const std::vector<Complex>& poles) {

@@ -16,6 +16,7 @@
 // Several joints: the state-space realisations of CL and CL' (closed_loop.hpp), their poles and
 // zeros, are formed once here; the responses are evaluated pointwise by linear_vmc_system.hpp.
 
+#include <mutex>
 #include <optional>
 #include <vector>
 
@@ -80,9 +81,11 @@ class PreparedProblem {
 
   /// The roots that shape the responses (frequency_search.hpp): the seeds of every search grid.
   const std::vector<Complex>& characteristicRoots() const { return roots_; }
-  /// defaultSearchRange(characteristicRoots()) and the pole-seeded grid over it.
+  /// defaultSearchRange(characteristicRoots()) and the pole-seeded grid over it. The grid is built
+  /// at the first call (thread-safe): one joint's exact tests need none, and building it was 13 %
+  /// of a sweep point that asks only for them.
   const FrequencyRange& searchRange() const { return range_; }
-  const std::vector<double>& searchGrid() const { return grid_; }
+  const std::vector<double>& searchGrid() const;
   /// A geometric mean of the characteristic frequencies (rad/s): the scale for x = (w / w_c)^2.
   double characteristicFrequency() const { return w_c_; }
 
@@ -91,7 +94,8 @@ class PreparedProblem {
   std::optional<SisoPolynomials> siso_;
   std::vector<Complex> desired_poles_, actual_poles_, desired_zeros_, actual_zeros_, roots_;
   FrequencyRange range_{};
-  std::vector<double> grid_;
+  mutable std::once_flag grid_once_;
+  mutable std::vector<double> grid_;
   double w_c_ = 1.0;
 };
 
