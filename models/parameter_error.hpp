@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace vmc {
 
@@ -29,15 +30,19 @@ class ParameterError : public std::invalid_argument {
   std::string field_;
 };
 
+// The checks take string views: they run on hot paths (an SEA's gains at every right-hand side of a
+// simulation, every sweep point's actuator), where building two std::strings per passing check was
+// an allocation each; the strings are made only when the check fails.
+
 /// Throws ParameterError unless value > 0 (NaN fails too).
-inline void requirePositive(const std::string& field, double value, const std::string& unit) {
+inline void requirePositive(std::string_view field, double value, std::string_view unit) {
   if (!(value > 0.0) || value == std::numeric_limits<double>::infinity())
-    throw ParameterError(field, value, "must be a finite number > 0 (" + unit + ")");
+    throw ParameterError(std::string(field), value, "must be a finite number > 0 (" + std::string(unit) + ")");
 }
 /// Throws ParameterError unless value >= 0.
-inline void requireNonNegative(const std::string& field, double value, const std::string& unit) {
+inline void requireNonNegative(std::string_view field, double value, std::string_view unit) {
   if (!(value >= 0.0) || value == std::numeric_limits<double>::infinity())
-    throw ParameterError(field, value, "must be a finite number >= 0 (" + unit + ")");
+    throw ParameterError(std::string(field), value, "must be a finite number >= 0 (" + std::string(unit) + ")");
 }
 
 }  // namespace vmc
