@@ -175,6 +175,14 @@ target_include_directories(vmc_cli_lib PUBLIC ${VMC_INCLUDE_ROOT})
 target_link_libraries(vmc_cli_lib PUBLIC vmc_output vmc_controller_config CLI11::CLI11 tomlplusplus::tomlplusplus)
 add_executable(vmc cli/main.cpp)
 target_link_libraries(vmc PRIVATE vmc_cli_lib)
+# tcmalloc (gperftools' minimal allocator) behind the vmc program and the benchmarks: the analysis
+# allocates many small vectors (polynomials, grids, companion matrices), and thread-cached
+# allocation measured 11 % less CPU per chapter-8 point than glibc's malloc (README,
+# "Performance of the analysis"). Optional, and not under the sanitizers, which bring their own.
+find_library(VMC_TCMALLOC_LIBRARY tcmalloc_minimal)
+if(VMC_TCMALLOC_LIBRARY AND NOT CMAKE_BUILD_TYPE STREQUAL "Sanitize")
+  target_link_libraries(vmc PRIVATE ${VMC_TCMALLOC_LIBRARY})
+endif()
 
 # cmake --install: headers, libraries (vmc::analysis, vmc::simulation, ...), the CLI, the robots
 # and the vmcConfig.cmake package for find_package(vmc).

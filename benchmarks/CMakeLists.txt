@@ -7,3 +7,6 @@ target_compile_definitions(vmc_benchmarks PRIVATE VMC_SOURCE_DIR="${CMAKE_SOURCE
 if(VMC_LAPACKE_LIBRARY AND VMC_OPENBLAS_LIBRARY)
   target_compile_definitions(vmc_benchmarks PRIVATE VMC_HAVE_LAPACKE)
 endif()
+if(VMC_TCMALLOC_LIBRARY AND NOT CMAKE_BUILD_TYPE STREQUAL "Sanitize")  # as the vmc program (top level)
+  target_link_libraries(vmc_benchmarks PRIVATE ${VMC_TCMALLOC_LIBRARY})
+endif()

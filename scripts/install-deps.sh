@@ -19,6 +19,7 @@ packages=(
   liblapacke-dev libopenblas-dev  # zgesdd for singular values, faster than Eigen's JacobiSVD (README)
   libboost-dev                  # Boost.Multiprecision: 50-digit references in the analysis tests
   jq                            # scripts/bench-table.sh reads the benchmarks' JSON
+  libgoogle-perftools-dev       # tcmalloc for the vmc program: 11 % less CPU per analysis point (README)
 )
 
 missing=()
