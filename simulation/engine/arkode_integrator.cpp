@@ -4,7 +4,6 @@
 
 #include <arkode/arkode_arkstep.h>
 #include <arkode/arkode_erkstep.h>
-#include <sunlinsol/sunlinsol_dense.h>
 
 #include "simulation/engine/sundials_support.hpp"
 
@@ -82,7 +81,7 @@ void ArkodeRk::create(double t) {
     if (!mem_) throw std::runtime_error("ARKStep: out of memory");
     check(ARKStepSetTableNum(mem_, static_cast<ARKODE_DIRKTableID>(method_.table), ARKODE_ERK_NONE), "ARKStepSetTableNum");
     matrix_ = SUNDenseMatrix(n_, n_, ctx_.get());
-    solver_ = SUNLinSol_Dense(y_vec_.get(), matrix_, ctx_.get());
+    solver_ = sundials::eigenDenseSolver(n_, ctx_);
     if (!matrix_ || !solver_) throw std::runtime_error("ARKStep: out of memory");
     check(ARKStepSetLinearSolver(mem_, solver_, matrix_), "ARKStepSetLinearSolver");
     check(ARKStepSetJacFn(mem_, &jacobianCallback), "ARKStepSetJacFn");

@@ -3,7 +3,6 @@
 #include <cstdlib>
 
 #include <cvode/cvode.h>
-#include <sunlinsol/sunlinsol_dense.h>
 
 #include "simulation/engine/sundials_support.hpp"
 
@@ -20,7 +19,7 @@ class CvodeBdf : public sundials::SundialsIntegrator {
       : SundialsIntegrator(n, n_roots, std::move(rhs), std::move(roots), options, std::move(jacobian)) {
     cvode_ = CVodeCreate(CV_BDF, ctx_.get());
     matrix_ = SUNDenseMatrix(n_, n_, ctx_.get());
-    solver_ = SUNLinSol_Dense(y_vec_.get(), matrix_, ctx_.get());
+    solver_ = sundials::eigenDenseSolver(n_, ctx_);
     if (!cvode_ || !matrix_ || !solver_) throw std::runtime_error("CVODE: out of memory");
   }
   ~CvodeBdf() override {

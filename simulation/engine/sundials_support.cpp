@@ -22,6 +22,66 @@ Vector::Vector(int n, const Context& ctx) : v_(N_VNew_Serial(n, ctx.get())) {
 
 Vector::~Vector() { N_VDestroy(v_); }
 
+namespace {
+struct EigenLu {
+  explicit EigenLu(int n) : lu(n), rhs(n) {}
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+  Eigen::VectorXd rhs;
+  sunindextype last_flag = 0;
+};
+
+EigenLu& content(SUNLinearSolver s) { return *static_cast<EigenLu*>(s->content); }
+
+SUNLinearSolver_Type directType(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
+SUNLinearSolver_ID customId(SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; }
+
+int luSetup(SUNLinearSolver s, SUNMatrix a) {
+  EigenLu& c = content(s);
+  const sunindextype n = SUNDenseMatrix_Rows(a);
+  c.lu.compute(Eigen::Map<const Eigen::MatrixXd>(SUNDenseMatrix_Data(a), n, n));
+  // As SUNDIALS' own dense solver: an exactly zero pivot is a recoverable failure (the
+  // integrator retries with a smaller step), reported with its 1-based column.
+  const Eigen::MatrixXd& lu = c.lu.matrixLU();
+  c.last_flag = 0;
+  for (sunindextype k = 0; k < n; ++k)
+    if (lu(k, k) == 0.0) {
+      c.last_flag = k + 1;
+      return SUNLS_LUFACT_FAIL;
+    }
+  return SUNLS_SUCCESS;
+}
+
+int luSolve(SUNLinearSolver s, SUNMatrix, N_Vector x, N_Vector b, realtype) {
+  EigenLu& c = content(s);
+  c.rhs = view(b);  // x and b may be the same vector
+  view(x) = c.lu.solve(c.rhs);
+  return SUNLS_SUCCESS;
+}
+
+sunindextype luLastFlag(SUNLinearSolver s) { return content(s).last_flag; }
+
+int luFree(SUNLinearSolver s) {
+  if (!s) return SUNLS_SUCCESS;
+  delete static_cast<EigenLu*>(s->content);
+  s->content = nullptr;
+  SUNLinSolFreeEmpty(s);
+  return SUNLS_SUCCESS;
+}
+}  // namespace
+
+SUNLinearSolver eigenDenseSolver(int n, const Context& ctx) {
+  SUNLinearSolver s = SUNLinSolNewEmpty(ctx.get());
+  if (!s) throw std::runtime_error("SUNDIALS: out of memory for a linear solver");
+  s->ops->gettype = directType;
+  s->ops->getid = customId;
+  s->ops->setup = luSetup;
+  s->ops->solve = luSolve;
+  s->ops->lastflag = luLastFlag;
+  s->ops->free = luFree;
+  s->content = new EigenLu(n);
+  return s;
+}
+
 void check(int flag, const char* what) {
   if (flag < 0) throw std::runtime_error(std::string("SUNDIALS setup failed in ") + what + " (flag " + std::to_string(flag) + ")");
 }

@@ -8,6 +8,7 @@
 #include <Eigen/Dense>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
+#include <sundials/sundials_linearsolver.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include "simulation/engine/integrator.hpp"
@@ -41,6 +42,13 @@ class Vector {
 };
 
 inline Eigen::Map<Eigen::VectorXd> view(N_Vector v) { return {N_VGetArrayPointer(v), N_VGetLength(v)}; }
+
+/// A direct linear solver for the dense Newton matrices of CVODE and ARKODE: Eigen's blocked,
+/// vectorised LU with partial pivoting, in place of SUNDIALS' own dense GETRF/GETRS (plain
+/// column loops). Measured on the 18-DOF trot (39 states): the factorisations and back-solves were
+/// a quarter of the run in `perf` with SUNDIALS' solver (README, "Simulation work-precision").
+/// Nothing is allocated after construction. Owned by the caller: free with SUNLinSolFree.
+SUNLinearSolver eigenDenseSolver(int n, const Context& ctx);
 
 /// Throws std::runtime_error naming the SUNDIALS call for a negative flag (a setup error).
 void check(int flag, const char* what);

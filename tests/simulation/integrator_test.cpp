@@ -11,6 +11,7 @@
 #include "simulation/engine/integrator.hpp"
 #include "simulation/engine/mujoco_stepper.hpp"
 #include "simulation/engine/simulator.hpp"
+#include "simulation/engine/sundials_support.hpp"
 
 namespace vmc {
 namespace {
@@ -112,6 +113,32 @@ TEST(Integrators, AnUnknownNameListsTheKnownOnes) {
     EXPECT_NE(what.find("integrator 'rk4'"), std::string::npos) << what;
     for (const auto& info : integratorNames()) EXPECT_NE(what.find(info.name), std::string::npos) << what;
   }
+}
+
+TEST(EigenDenseSolver, SolvesTheNewtonSystemAndReportsAZeroPivotAsRecoverable) {
+  const sundials::Context ctx;
+  const int n = 5;
+  SUNMatrix a = SUNDenseMatrix(n, n, ctx.get());
+  SUNLinearSolver solver = sundials::eigenDenseSolver(n, ctx);
+  ASSERT_EQ(SUNLinSolGetType(solver), SUNLINEARSOLVER_DIRECT);  // the integrators' gamma rescaling relies on it
+  Eigen::MatrixXd m = Eigen::MatrixXd::Random(n, n) + 3.0 * Eigen::MatrixXd::Identity(n, n);
+  m(0, 0) = 0.0;  // a pivot only row exchanges find
+  for (int j = 0; j < n; ++j) Eigen::Map<Eigen::VectorXd>(SUNDenseMatrix_Column(a, j), n) = m.col(j);
+  ASSERT_EQ(SUNLinSolSetup(solver, a), SUNLS_SUCCESS);
+  const Eigen::VectorXd expected = Eigen::VectorXd::LinSpaced(n, -2.0, 2.0);
+  sundials::Vector x(n, ctx), b(n, ctx);
+  sundials::view(b.get()) = m * expected;
+  ASSERT_EQ(SUNLinSolSolve(solver, a, x.get(), b.get(), 0.0), SUNLS_SUCCESS);
+  EXPECT_LT((sundials::view(x.get()) - expected).norm(), 1e-12);
+  // The same vector as right-hand side and solution, as a caller may pass it.
+  ASSERT_EQ(SUNLinSolSolve(solver, a, b.get(), b.get(), 0.0), SUNLS_SUCCESS);
+  EXPECT_LT((sundials::view(b.get()) - expected).norm(), 1e-12);
+  // A singular matrix: column 3 is zero, so its pivot is exactly zero.
+  Eigen::Map<Eigen::VectorXd>(SUNDenseMatrix_Column(a, 2), n).setZero();
+  EXPECT_EQ(SUNLinSolSetup(solver, a), SUNLS_LUFACT_FAIL);
+  EXPECT_EQ(SUNLinSolLastFlag(solver), 3);
+  SUNLinSolFree(solver);
+  SUNMatDestroy(a);
 }
 
 TEST(GroundContact, JacobianMatchesFiniteDifferencesInStickSlipAndOnASlope) {
