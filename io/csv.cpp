@@ -32,16 +32,38 @@ std::string csvQuoted(const std::string& field) {
   return q + "\"";
 }
 
-std::vector<std::string> splitCsvLine(const std::string& line) {
-  std::vector<std::string> fields(1);
-  bool quoted = false;
-  for (size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') fields.back() += line[++i];
-    else if (c == '"') quoted = !quoted;
-    else if (c == ',' && !quoted) fields.emplace_back();
-    else fields.back() += c;
+void splitCsvLine(const std::string& line, std::vector<std::string>& fields) {
+  size_t n = 0;
+  const auto next = [&]() -> std::string& {
+    if (n == fields.size()) fields.emplace_back();
+    std::string& f = fields[n++];
+    f.clear();
+    return f;
+  };
+  if (line.find('"') == std::string::npos) {  // no quotes (every number field): cut at the commas
+    for (size_t start = 0;; ) {
+      const size_t comma = line.find(',', start);
+      next().assign(line, start, comma == std::string::npos ? std::string::npos : comma - start);
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+  } else {
+    std::string* field = &next();
+    bool quoted = false;
+    for (size_t i = 0; i < line.size(); ++i) {
+      const char c = line[i];
+      if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') *field += line[++i];
+      else if (c == '"') quoted = !quoted;
+      else if (c == ',' && !quoted) field = &next();
+      else *field += c;
+    }
   }
+  fields.resize(n);
+}
+
+std::vector<std::string> splitCsvLine(const std::string& line) {
+  std::vector<std::string> fields;
+  splitCsvLine(line, fields);
   return fields;
 }
 

@@ -24,5 +24,8 @@ std::string csvQuoted(const std::string& field);
 
 /// The fields of one line, quotes removed ("" inside quotes is one quote).
 std::vector<std::string> splitCsvLine(const std::string& line);
+/// The same into `fields`, reusing its strings' storage: for reading many lines (a sweep's CSV and
+/// journals, 10^5-10^6 rows), where a fresh vector of fresh strings per line was most of the reading.
+void splitCsvLine(const std::string& line, std::vector<std::string>& fields);
 
 }  // namespace vmc

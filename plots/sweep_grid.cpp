@@ -1,6 +1,7 @@
 #include "plots/sweep_grid.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
@@ -12,13 +13,11 @@ namespace vmc {
 
 namespace {
 
+/// A field vmc wrote (%.17g, inf, -inf or empty) as a number; NaN for anything else.
 double number(const std::string& field) {
-  if (field.empty()) return NAN;
-  try {
-    return std::stod(field);
-  } catch (const std::exception&) {
-    return NAN;
-  }
+  double x = NAN;
+  const std::from_chars_result r = std::from_chars(field.data(), field.data() + field.size(), x);
+  return r.ec == std::errc() && r.ptr == field.data() + field.size() ? x : NAN;
 }
 
 QuantityLabel parameterLabel(const SweepSpec& spec, const std::string& name) {
@@ -66,9 +65,10 @@ SweepGrid readSweepGrid(const SweepSpec& spec, const std::string& csv_path) {
   };
   std::vector<Row> slice;
   std::vector<std::string> first_further;
+  std::vector<std::string> r;
   while (std::getline(csv, line)) {
     if (line.empty()) continue;
-    const std::vector<std::string> r = splitCsvLine(line);
+    splitCsvLine(line, r);
     if (r.size() < header.size()) throw std::runtime_error(csv_path + ": a row has fewer fields than the header");
     if (first_further.empty() && slice.empty())
       for (size_t c : further) first_further.push_back(r[c]);

@@ -1,5 +1,7 @@
 #include "sweeps/sweep_record.hpp"
 
+#include <charconv>
+
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -34,9 +36,11 @@ std::string joined(const std::vector<std::string>& items) {
 std::string exactNumber(double x) {
   if (std::isnan(x)) return "";
   if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  // What printf's "%.17g" prints (C++17 to_chars with a precision is specified as printf), about
+  // 3x faster: formatting the rows was an eighth of an analysis sweep's CPU.
   char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", x);
-  return buf;
+  const std::to_chars_result r = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::general, 17);
+  return std::string(buf, r.ptr);
 }
 
 SweepRecord sweepRecord(const SweepSpec& spec) {

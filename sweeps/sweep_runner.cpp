@@ -66,11 +66,14 @@ std::vector<fs::path> journals(const fs::path& csv) {
 }
 
 /// Every complete journal line, by point index (a line cut by a kill has no newline or too few
-/// fields). Refuses (ParameterError) a journal of another record and a row that is not the
-/// spec's point of its index: stale rows are never mixed in.
+/// fields). Refuses (ParameterError) a journal of another record and, with check_points, a row that
+/// is not the spec's point of its index: stale rows are never mixed in. The final merge skips that
+/// check: it read the older journals' rows at the start (checked then) and this run wrote the rest;
+/// formatting every parameter again was a third of that serial merge on rank 0.
 std::map<long, std::string> readJournals(const fs::path& csv, size_t fields, const std::string& hash,
-                                         const std::vector<std::vector<double>>& points) {
+                                         const std::vector<std::vector<double>>& points, bool check_points) {
   std::map<long, std::string> rows;
+  std::vector<std::string> f;
   for (const fs::path& path : journals(csv)) {
     const std::string text = readText(path);
     const size_t first_end = text.find('\n');
@@ -81,14 +84,14 @@ std::map<long, std::string> readJournals(const fs::path& csv, size_t fields, con
                                            first + "; this sweep's record is " + hash + "): delete it");
     size_t start = first_end + 1;
     for (size_t end; (end = text.find('\n', start)) != std::string::npos; start = end + 1) {
-      const std::vector<std::string> f = splitCsvLine(text.substr(start, end - start));
+      splitCsvLine(text.substr(start, end - start), f);
       if (f.size() != fields) continue;
       char* stop = nullptr;
       const long index = std::strtol(f[0].c_str(), &stop, 10);
       if (f[0].empty() || *stop != '\0' || index < 0 || index >= static_cast<long>(points.size()))
         throw ParameterError("--resume", "journal " + path.filename().string() + " has a row for point '" + f[0] +
                                              "', which this sweep of " + std::to_string(points.size()) + " points does not have");
-      for (size_t k = 0; k < points[index].size(); ++k)
+      for (size_t k = 0; check_points && k < points[index].size(); ++k)
         if (f[1 + k] != exactNumber(points[index][k]))
           throw ParameterError("--resume", "journal " + path.filename().string() + " has point " + f[0] + " at " + f[1 + k] +
                                                " where the spec's point is at " + exactNumber(points[index][k]) + ": delete the journals");
@@ -162,7 +165,7 @@ SweepSummary runSweep(const SweepSpec& spec, const SweepOptions& options, const 
   std::map<long, std::string> done;
   if (options.resume) {
     checkResumable(csv, record, have_journals);
-    done = readJournals(csv, fields, hash, points);
+    done = readJournals(csv, fields, hash, points, /*check_points=*/true);
   }
   group.barrier();  // every rank has looked before any rank writes
   if (group.rank() == 0 && !have_record) {
@@ -218,7 +221,7 @@ SweepSummary runSweep(const SweepSpec& spec, const SweepOptions& options, const 
   group.barrier();  // all ranks' journals complete
 
   if (group.rank() == 0) {
-    const std::map<long, std::string> all = readJournals(csv, fields, hash, points);
+    const std::map<long, std::string> all = readJournals(csv, fields, hash, points, /*check_points=*/false);
     if (static_cast<long>(all.size()) != summary.points)
       throw std::runtime_error("sweep: " + std::to_string(all.size()) + " of " + std::to_string(summary.points) +
                                " points in the journals; the journals are kept, rerun with --resume");
