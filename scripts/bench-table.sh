@@ -62,7 +62,8 @@ best() { sort -n -k"$2" "$1" | head -1 | cut -d' ' -f"$2"; }  # least value of c
 for sweep in mpi-analysis unequal-cost; do
   rm -f "$out/$sweep".*.times
   n=$rounds
-  [ "$sweep" = unequal-cost ] && n=1  # minutes of simulation: one round
+  # Both sweeps take 10-13 s of one core: two rounds each, the best of each kept (one round of the
+  # unequal-cost sweep read 1.19 where its next two gave 1.03 and 1.08).
   for ((r = 0; r < n; ++r)); do
     echo "bench-table: sweep $sweep, round $((r + 1)) of $n" >&2
     time_sweep "$sweep" 1 "benchmarks/sweeps/$sweep.toml"
@@ -122,11 +123,11 @@ for sweep in mpi-analysis unequal-cost; do
   eff_wall=$(awk -v a="$w1" -v b="$w2" 'BEGIN {print a / (2 * b)}')
   eff_cpu=$(awk -v a="$c1" -v b="$c2" 'BEGIN {print a / (2 * b)}')
   if [ "$sweep" = mpi-analysis ]; then
-    row "sweep of $(fmt "$w1") s (160 000 analysis points), 2 MPI ranks: parallel efficiency, wall (CPU-time estimate)" \
+    row "sweep of $(fmt "$w1") s (800 000 analysis points), 2 MPI ranks: parallel efficiency, wall (CPU-time estimate)" \
       "$(fmt "$(awk -v e="$eff_wall" 'BEGIN {print 100 * e}')") % ($(fmt "$(awk -v e="$eff_cpu" 'BEGIN {print 100 * e}')") %)" "" "" "≥ 85 %" \
       "$(met "$eff_wall" '>=' 0.85) ($(met "$eff_cpu" '>=' 0.85))"
   else
-    row "sweep of 40 knee-bend runs of 0.1–4 s simulated (cost ×40), 2 ranks: time / ideal (T₁/2), wall (CPU-time estimate)" \
+    row "sweep of $(fmt "$w1") s, 40 knee-bend runs of 0.25–10 s simulated (cost ×40), 2 ranks: time / ideal (T₁/2), wall (CPU-time estimate)" \
       "$(fmt "$(awk -v e="$eff_wall" 'BEGIN {print 1 / e}')") ($(fmt "$(awk -v e="$eff_cpu" 'BEGIN {print 1 / e}')"))" "" "" "≤ 1.2" \
       "$(met "$(awk -v e="$eff_wall" 'BEGIN {print 1 / e}')" '<=' 1.2) ($(met "$(awk -v e="$eff_cpu" 'BEGIN {print 1 / e}')" '<=' 1.2))"
   fi

@@ -36,6 +36,16 @@ inline CommandResult vmc(const std::string& args, const fs::path& dir = {}) {
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out, err};
 }
 
+/// configs/sweep-ks-wv.toml at 150 x 150 points, for tests that kill a sweep or hold its lock
+/// part-way: the shipped 40 x 40 map takes about 30 ms since an analysis point costs 18 us, which a
+/// kill after 50 rows (polled every 5 ms), or a second run starting while the first one works, can miss.
+inline std::string slowSweepSpec() {
+  std::ifstream in(std::string(VMC_SOURCE_DIR) + "/configs/sweep-ks-wv.toml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (size_t at; (at = text.find("count = 40")) != std::string::npos;) text.replace(at, 10, "count = 150");
+  return text;
+}
+
 inline fs::path scratch(const std::string& name) {
   const fs::path p = fs::temp_directory_path() / ("vmc_cli_" + std::to_string(::getpid()) + "_" + name);
   fs::remove_all(p);

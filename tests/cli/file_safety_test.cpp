@@ -378,7 +378,7 @@ std::string edited(const std::string& text, const std::string& from, const std::
 
 TEST(SweepResume, AChangedSpecIsRefusedNamingWhatChanged) {
   const fs::path dir = folder("resume");
-  const std::string original = slurp(kConfigs + "sweep-ks-wv.toml");
+  const std::string original = slowSweepSpec();
   std::ofstream(dir / "spec.toml") << original;
   ASSERT_EQ(vmc("sweep spec.toml -j 2 --out reference.csv", dir).exit_code, 0);
   killSweepPartWay((dir / "spec.toml").string(), dir / "k.csv", 100);
@@ -388,7 +388,7 @@ TEST(SweepResume, AChangedSpecIsRefusedNamingWhatChanged) {
   // The three: a renamed output, a changed range, a lower count; and the base problem.
   for (const Change& c : {Change{"\"stable\"]", "\"d_vm\"]", "outputs"},
                           Change{"to = 60.0", "to = 50.0", "parameter wv range (was 1 .. 60, now 1 .. 50)"},
-                          Change{"count = 40", "count = 30", "parameter ks count (was 40, now 30)"},
+                          Change{"count = 150", "count = 30", "parameter ks count (was 150, now 30)"},
                           Change{"", "", "base.mr (was 10, now 11)"}}) {
     const std::string spec = c.from.empty() ? original + "\n[base]\nmr = 11.0\n" : edited(original, c.from, c.to);
     std::ofstream(dir / "changed.toml") << spec;
@@ -407,7 +407,7 @@ TEST(SweepResume, AChangedSpecIsRefusedNamingWhatChanged) {
 
 TEST(SweepResume, AJournalOfAnotherSweepIsRefused) {
   const fs::path dir = folder("foreign-journal");
-  std::ofstream(dir / "a.toml") << slurp(kConfigs + "sweep-ks-wv.toml");
+  std::ofstream(dir / "a.toml") << slowSweepSpec();
   killSweepPartWay((dir / "a.toml").string(), dir / "k.csv", 50);
   // A journal of another sweep (another spec's hash) copied in beside the right ones.
   std::ofstream(dir / "k.csv.journal.7.123") << "# vmc sweep journal, record 0123456789abcdef\n0,1,1,,,,,,,,\n";
@@ -519,6 +519,7 @@ TEST(OutputLocks, ASecondRunOnTheSameOutputIsRefusedWithThePid) {
   const fs::path out = dir / "walk";
   const pid_t first = start({"sim", "stupid-walking", "--out", out.string()});
   ASSERT_TRUE(waitFor([&] { return lockHeldBy(dir / ".walk.lock", first); }, 30.0));
+  kill(first, SIGSTOP);  // still holding the lock when the second run tries, however fast it walks
   const CommandResult second = vmc("analyze --out " + out.string());
   EXPECT_EQ(second.exit_code, 2) << second.err;
   expectOneLine(second, "in use by PID " + std::to_string(first));
@@ -533,12 +534,15 @@ TEST(OutputLocks, ASecondRunOnTheSameOutputIsRefusedWithThePid) {
 
 TEST(OutputLocks, TwoResumesOfOneSweepNeverTouchEachOthersJournals) {
   const fs::path dir = folder("resume-lock");
-  const std::string spec = kConfigs + "sweep-ks-wv.toml";
+  const std::string spec = (dir / "spec.toml").string();
+  std::ofstream(spec) << slowSweepSpec();
   ASSERT_EQ(vmc("sweep " + spec + " -j 2 --out " + (dir / "reference.csv").string()).exit_code, 0);
   killSweepPartWay(spec, dir / "k.csv", 50);
   const pid_t first = start({"sweep", spec, "-j", "1", "--resume", "--out", (dir / "k.csv").string()});
   ASSERT_TRUE(waitFor([&] { return lockHeldBy(dir / ".k.csv.lock", first); }, 30.0));
+  kill(first, SIGSTOP);  // holding its lock, whatever the machine's speed, while the second one tries
   const CommandResult second = vmc("sweep " + spec + " -j 1 --resume --out " + (dir / "k.csv").string());
+  kill(first, SIGCONT);
   EXPECT_EQ(second.exit_code, 2) << second.err;
   expectOneLine(second, "in use by PID " + std::to_string(first));
   ASSERT_EQ(finish(first), 0);

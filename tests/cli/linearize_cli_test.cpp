@@ -102,7 +102,7 @@ TEST(LinearizeCli, BadInputIsOneLineExitTwo) {
   const fs::path dir = cli_test::scratch("linearize_bad");
   fs::create_directories(dir);
   const fs::path out = dir / "p.toml";
-  for (const std::string& args :
+  for (const std::string args :
        {"double_pendulum --pose=0.3", "double_pendulum --joints elbo", "double_pendulum --frame tip --direction w",
         "double_pendulum --frame tip", "no_such_robot.xml", "double_pendulum --keyframe nope",
         "double_pendulum --kv 1,2,3", "double_pendulum --kv=-1", "double_pendulum --pin tip"}) {
@@ -187,7 +187,7 @@ TEST(ValidateCli, DampingHasALowerLimit) {
 }
 
 TEST(ValidateCli, BadInputIsOneLineExitTwo) {
-  for (const std::string& args : {"knee-bends --set k_z=100", "knee-bends --set amplitude=0.1", "knee-bends --set nope=1",
+  for (const std::string args : {"knee-bends --set k_z=100", "knee-bends --set amplitude=0.1", "knee-bends --set nope=1",
                                   "knee-bends --param zz", "walking", "knee-bends --t-end 0",
                                   "knee-bends --param b_z"}) {  // stable for every b_z at k_z = 1500: nothing to validate
     const auto r = vmc("validate " + args);

@@ -256,8 +256,9 @@ TEST(SimSweep, MapsWhereStupidWalkingWalks) {
     EXPECT_TRUE(rows[i][col("error")].empty()) << rows[i][col("error")];
     passes += rows[i][col("pass")] == "1";
     if (std::abs(std::stod(rows[i][col("stride")]) - 0.315) < 1e-9 &&
-        std::abs(std::stod(rows[i][col("single_support_fraction")]) - 0.67) < 1e-9)
+        std::abs(std::stod(rows[i][col("single_support_fraction")]) - 0.67) < 1e-9) {
       EXPECT_EQ(rows[i][col("pass")], "1") << "the scenario's own defaults walk";
+    }
   }
   EXPECT_GE(passes, 1);
   EXPECT_LE(passes, 24);  // and it is not everywhere: the thesis's "extremely dependent" on parameters

@@ -16,6 +16,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "cli_support.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -65,7 +67,8 @@ TEST(SweepCommand, TwoThreadsAndTwoMpiRanksWriteIdenticalFiles) {
 
 TEST(SweepCommand, KilledSweepResumesToTheSameFile) {
   const fs::path reference = scratch("reference.csv"), killed = scratch("killed.csv");
-  const std::string spec = kSpecs + "sweep-ks-wv.toml";
+  const std::string spec = scratch("spec.toml").string();
+  std::ofstream(spec) << cli_test::slowSweepSpec();
   ASSERT_EQ(shell(std::string(VMC_BINARY) + " sweep " + spec + " -j 2 --out " + reference.string()), 0);
   const pid_t pid = fork();
   if (pid == 0) {
@@ -73,7 +76,7 @@ TEST(SweepCommand, KilledSweepResumesToTheSameFile) {
     execl(VMC_BINARY, VMC_BINARY, "sweep", spec.c_str(), "-j", "1", "--out", killed.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
-  // Kill it part-way: once some points are in its journal, well before all 1600 are.
+  // Kill it part-way: once some points are in its journal, well before all 22 500 are.
   for (int i = 0; i < 2000 && journalLines(killed) < 100; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
   kill(pid, SIGKILL);
   int status = 0;
@@ -81,7 +84,7 @@ TEST(SweepCommand, KilledSweepResumesToTheSameFile) {
   ASSERT_TRUE(WIFSIGNALED(status)) << "the sweep finished before it could be killed";
   const long partial = journalLines(killed);
   EXPECT_GE(partial, 100);
-  EXPECT_LT(partial, 1600);
+  EXPECT_LT(partial, 22500);
   EXPECT_FALSE(fs::exists(killed));
   EXPECT_EQ(shell(std::string(VMC_BINARY) + " sweep " + spec + " -j 2 --out " + killed.string()), 2)
       << "a restart without --resume must refuse to overwrite the journals";
