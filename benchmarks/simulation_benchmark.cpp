@@ -48,6 +48,7 @@ struct Config {
   std::string integrator;
   double rtol = 1e-6, atol = 1e-8;
   double timestep_s = 0.0;  ///< MuJoCo's (the cvode engine ignores it)
+  bool keep_newton_matrix = true;  ///< IntegratorOptions::keep_newton_matrix (false: the rows named newton=fresh)
 };
 Config mujocoAt(double timestep_s) { return {true, "", 1e-6, 1e-8, timestep_s}; }
 Config cvodeEngine(const std::string& integrator, double rtol, double atol) { return {false, integrator, rtol, atol, 0.0}; }
@@ -108,6 +109,7 @@ Run simulateOnce(const std::string& scenario_name, const Config& c) {
   o.integrator.method = c.integrator;
   o.integrator.relative_tolerance = c.rtol;
   o.integrator.absolute_tolerance = c.atol;
+  o.integrator.keep_newton_matrix = c.keep_newton_matrix;
   o.integrator.max_total_steps = 100000000;
   o.mujoco_timestep_s = c.timestep_s;
   Run run;
@@ -216,16 +218,24 @@ std::string tolText(double v) {
 /// Every row of the table: MuJoCo at 1, 0.5, 0.25 ms, then each integrator over tolerances.
 const bool kRegistered = [] {
   std::vector<Config> configs = {mujocoAt(0.001), mujocoAt(0.0005), mujocoAt(0.00025)};
-  const std::vector<std::pair<double, double>> tolerances = {{1e-6, 1e-8}, {1e-4, 1e-6}, {1e-3, 1e-5}};
-  for (const std::string& integrator : {"cvode-bdf", "dirk-ark32", "dirk-esdirk43", "dirk-sdirk21"})
+  const std::vector<std::pair<double, double>> tolerances = {{1e-6, 1e-8}, {3e-5, 3e-7}, {1e-4, 1e-6}, {1e-3, 1e-5}};
+  for (const char* integrator : {"cvode-bdf", "dirk-ark32", "dirk-esdirk43", "dirk-sdirk21"})
     for (const auto& [rtol, atol] : tolerances) configs.push_back(cvodeEngine(integrator, rtol, atol));
   // The explicit pairs are stability-limited by the friction's stiffness: one tolerance suffices.
-  for (const std::string& integrator : {"erk-bs32", "erk-dp54"}) configs.push_back(cvodeEngine(integrator, 1e-4, 1e-6));
+  for (const char* integrator : {"erk-bs32", "erk-dp54"}) configs.push_back(cvodeEngine(integrator, 1e-4, 1e-6));
+  // The default method with ARKODE's own restart (Newton matrix and rate estimate forgotten at
+  // every control tick), against which keeping them is measured in the same run.
+  for (const auto& [rtol, atol] : tolerances) {
+    Config fresh = cvodeEngine("dirk-esdirk43", rtol, atol);
+    fresh.keep_newton_matrix = false;
+    configs.push_back(fresh);
+  }
   for (const std::string& scenario : kScenarios)
     for (const Config& c : configs) {
       const std::string name = "WorkPrecision/" + scenario + "/" +
                                (c.mujoco ? "mujoco-euler/dt=" + tolText(c.timestep_s)
-                                         : c.integrator + "/rtol=" + tolText(c.rtol) + ",atol=" + tolText(c.atol));
+                                         : c.integrator + "/rtol=" + tolText(c.rtol) + ",atol=" + tolText(c.atol) +
+                                               (c.keep_newton_matrix ? "" : ",newton=fresh"));
       benchmark::RegisterBenchmark(name.c_str(), [scenario, c](benchmark::State& s) { workPrecision(s, scenario, c); })
           ->Unit(benchmark::kMillisecond)
           ->Iterations(1);

@@ -37,7 +37,7 @@ echo "bench-table: analysis rows (medians of 3; Octave peer if installed)" >&2
   --benchmark_filter='^(AnalysisChapterEightPoint|FrequencyResponseSisoClosedLoopActual|FrequencyResponseMimo12x12/24|Sigma12x12FullPipeline)$' \
   --benchmark_out="$out/analysis.json" --benchmark_out_format=json > "$out/analysis.txt"
 echo "bench-table: simulation rows (work-precision, the trot's first 10 s)" >&2
-"$bench" --benchmark_filter='^(WorkPrecision/(stupid-walking|trot-omni)/(mujoco-euler/dt=0.001|dirk-esdirk43/rtol=(1e-06|0.0001|0.001),.*|cvode-bdf/rtol=0.0001,.*)|BM_TrotOmniCvodeAgainstMujoco)(/iterations:1)?$' \
+"$bench" --benchmark_filter='^(WorkPrecision/(stupid-walking|trot-omni)/(mujoco-euler/dt=0.001|dirk-esdirk43/rtol=(1e-06|3e-05|0.0001|0.001),atol=[^,/]*|dirk-esdirk43/rtol=1e-06,atol=1e-08,newton=fresh|cvode-bdf/rtol=0.0001,atol=[^,/]*)|BM_TrotOmniCvodeAgainstMujoco)(/iterations:1)?$' \
   --benchmark_out="$out/simulation.json" --benchmark_out_format=json > "$out/simulation.txt"
 
 # --- Sweeps: one rank, two ranks; wall of the whole command, CPU of each rank.
@@ -84,7 +84,8 @@ echo "|---|---|---|---|---|---|"
 # Stupid Walking: the cheapest configuration at <= 1e-4 m against MuJoCo 1 ms.
 wp=WorkPrecision/stupid-walking
 mj_ms=$(jq -r ".benchmarks[] | select(.name | startswith(\"$wp/mujoco-euler/dt=0.001\")) | .cpu_per_sim_s * 1000" "$out/simulation.json")
-read -r sw_name sw_ms sw_ratio sw_rt < <(jq -r "[.benchmarks[] | select((.name | startswith(\"$wp/\")) and (.name | contains(\"mujoco\") | not) and .error_m <= 1e-4)]
+# (Not the newton=fresh row: a comparison, not a configuration a user can pick.)
+read -r sw_name sw_ms sw_ratio sw_rt < <(jq -r "[.benchmarks[] | select((.name | startswith(\"$wp/\")) and (.name | test(\"mujoco|newton=fresh\") | not) and .error_m <= 1e-4)]
   | sort_by(.ratio_vs_mujoco) | .[0] | \"\(.name | sub(\"$wp/\"; \"\") | sub(\"/iterations:1\"; \"\")) \(.cpu_per_sim_s * 1000) \(.ratio_vs_mujoco) \(.faster_than_real_time)\"" "$out/simulation.json")
 row "Stupid Walking, CPU ms per simulated s at ≤ 1e-4 m ($sw_name) / MuJoCo mj_step 1 ms" "$(fmt "$sw_ms")" "$(fmt "$mj_ms")" "$(fmt "$sw_ratio")" "≤ 5" "$(met "$sw_ratio" '<=' 5)"
 row "same, × real time (one core)" "$(fmt "$sw_rt")" "" "" "≥ 30" "$(met "$sw_rt" '>=' 30)"
@@ -95,7 +96,7 @@ done
 trot=BM_TrotOmniCvodeAgainstMujoco/iterations:1
 trot_rt=$(js simulation "$trot" cvode_cpu_real_time_factor)
 row "trot-omni (18 DOF), × real time (CPU), default engine, first 10 s; peer: MuJoCo 1 ms" "$(fmt "$trot_rt")" "$(fmt "$(js simulation "$trot" mujoco_cpu_real_time_factor)")" "$(fmt "$(js simulation "$trot" cvode_over_mujoco_cpu)") × MuJoCo" "≥ 10" "$(met "$trot_rt" '>=' 10)"
-for cfg in "dirk-esdirk43/rtol=1e-06,atol=1e-08" "dirk-esdirk43/rtol=0.001,atol=1e-05"; do
+for cfg in "dirk-esdirk43/rtol=1e-06,atol=1e-08" "dirk-esdirk43/rtol=1e-06,atol=1e-08,newton=fresh" "dirk-esdirk43/rtol=0.0001,atol=1e-06" "dirk-esdirk43/rtol=0.001,atol=1e-05"; do
   n="WorkPrecision/trot-omni/$cfg/iterations:1"
   row "trot-omni, first 1 s, $cfg, error $(fmt "$(js simulation "$n" error_m)") m, × real time" "$(fmt "$(js simulation "$n" faster_than_real_time)")" "" "$(fmt "$(js simulation "$n" ratio_vs_mujoco)") × MuJoCo" "≥ 10" "$(met "$(js simulation "$n" faster_than_real_time)" '>=' 10)"
 done

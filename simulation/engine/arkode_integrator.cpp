@@ -1,9 +1,11 @@
 #include "simulation/engine/arkode_integrator.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 
 #include <arkode/arkode_arkstep.h>
 #include <arkode/arkode_erkstep.h>
+#include <sunnonlinsol/sunnonlinsol_newton.h>
 
 #include "simulation/engine/sundials_support.hpp"
 
@@ -56,6 +58,7 @@ class ArkodeRk : public sundials::SundialsIntegrator {
   ~ArkodeRk() override {
     if (mem_) api_.free(&mem_);
     if (solver_) SUNLinSolFree(solver_);
+    if (newton_) SUNNonlinSolFree(newton_);
     if (matrix_) SUNMatDestroy(matrix_);
   }
 
@@ -67,13 +70,38 @@ class ArkodeRk : public sundials::SundialsIntegrator {
  private:
   void create(double t);
   void errorWeights(N_Vector w) override { api_.get_err_weights(mem_, w); }
+  static int convergenceTest(SUNNonlinearSolver nls, N_Vector, N_Vector del, realtype tol, N_Vector ewt, void* self_ptr);
 
   ArkodeMethod method_;
   const StepperApi& api_;
   void* mem_ = nullptr;
   SUNMatrix matrix_ = nullptr;
   SUNLinearSolver solver_ = nullptr;
+  SUNNonlinearSolver newton_ = nullptr;
+  double convergence_rate_ = 1.0, previous_correction_ = 0.0;  ///< of the Newton iteration, as ARKODE's crate, delp
 };
+
+/// ARKODE's Newton convergence test (arkStep_NlsConvTest: linear convergence at rate c estimated
+/// from successive corrections, converged when min(c, 1) |del| <= tol in the weighted RMS norm,
+/// diverged when a correction grows by 2.3), with one difference: the rate estimate belongs to the
+/// Newton matrix the solves apply and is forgotten only when that changes (refactored, or kept with
+/// another gamma). ARKODE forgets it at every setup, and its Reset at every control tick forces
+/// one, though the cached Jacobian and the step are those of the tick before: each tick's first stage then
+/// needed two Newton iterations where, with the matrix and its rate kept (eigenDenseSolver), one
+/// often passes the same test.
+int ArkodeRk::convergenceTest(SUNNonlinearSolver nls, N_Vector, N_Vector del, realtype tol, N_Vector ewt, void* self_ptr) {
+  constexpr double kRateDecay = 0.3, kDivergence = 2.3;  // ARKODE's crdown and rdiv
+  auto* self = static_cast<ArkodeRk*>(self_ptr);
+  int m = 0;
+  SUNNonlinSolGetCurIter(nls, &m);
+  if (sundials::takeMatrixChanged(self->solver_)) self->convergence_rate_ = 1.0;
+  const double correction = N_VWrmsNorm(del, ewt);
+  if (m > 0) self->convergence_rate_ = std::max(kRateDecay * self->convergence_rate_, correction / self->previous_correction_);
+  if (std::min(self->convergence_rate_, 1.0) * correction <= tol) return SUN_NLS_SUCCESS;
+  if (m >= 1 && correction > kDivergence * self->previous_correction_) return SUN_NLS_CONV_RECVR;
+  self->previous_correction_ = correction;
+  return SUN_NLS_CONTINUE;
+}
 
 void ArkodeRk::create(double t) {
   if (method_.implicit) {
@@ -81,8 +109,18 @@ void ArkodeRk::create(double t) {
     if (!mem_) throw std::runtime_error("ARKStep: out of memory");
     check(ARKStepSetTableNum(mem_, static_cast<ARKODE_DIRKTableID>(method_.table), ARKODE_ERK_NONE), "ARKStepSetTableNum");
     matrix_ = SUNDenseMatrix(n_, n_, ctx_.get());
-    solver_ = sundials::eigenDenseSolver(n_, ctx_);
-    if (!matrix_ || !solver_) throw std::runtime_error("ARKStep: out of memory");
+    // keep_newton_matrix: the Newton matrix is kept across the Reset of every control tick while
+    // the cached Jacobian and the step are unchanged, and with it the Newton iteration's
+    // convergence-rate estimate (convergenceTest). Measured (README, "Simulation work-precision"):
+    // right-hand sides per simulated second at rtol 1e-4, trot-omni 13 579 -> 9 856, knee-bends
+    // 12 432 -> 7 802, stupid-walking 15 622 -> 14 656 (its error 6.8e-5 -> 1.1e-4 m: the solves
+    // stop where ARKODE's test allows); LU factorisations on stupid-walking 1 209 -> 267.
+    solver_ = sundials::eigenDenseSolver(n_, ctx_, options_.keep_newton_matrix);
+    newton_ = SUNNonlinSol_Newton(y_vec_.get(), ctx_.get());
+    if (!matrix_ || !solver_ || !newton_) throw std::runtime_error("ARKStep: out of memory");
+    check(ARKStepSetNonlinearSolver(mem_, newton_), "ARKStepSetNonlinearSolver");
+    if (options_.keep_newton_matrix)
+      check(SUNNonlinSolSetConvTestFn(newton_, &convergenceTest, this), "SUNNonlinSolSetConvTestFn");
     check(ARKStepSetLinearSolver(mem_, solver_, matrix_), "ARKStepSetLinearSolver");
     check(ARKStepSetJacFn(mem_, &jacobianCallback), "ARKStepSetJacFn");
     // Each stage's f from its Newton solution, f_i = (z_i - zhat_i) / (h gamma), instead of one more

@@ -34,6 +34,10 @@ struct IntegratorOptions {
   double max_step_s = 0.0;            ///< 0: no limit
   double jacobian_max_age_s = 0.02;   ///< implicit methods: cached Jacobian reused after restarts (0: never)
   bool reuse_step_size = false;       ///< CVODE: first step after a restart = the last accepted one
+  /// ARKODE's implicit methods: keep the factored Newton matrix, and the Newton iteration's
+  /// convergence-rate estimate with it, across a restart while the (cached) Jacobian and the step
+  /// are unchanged (false: refactor and forget at every restart, as ARKODE's Reset does).
+  bool keep_newton_matrix = true;
   /// Whole-run budget (issue 9): a run that takes more integrator steps than this in total ends
   /// as an integrator failure ("too much work"). 0: no budget.
   long max_total_steps = 0;

@@ -24,10 +24,16 @@ Vector::~Vector() { N_VDestroy(v_); }
 
 namespace {
 struct EigenLu {
-  explicit EigenLu(int n) : lu(n), rhs(n) {}
+  EigenLu(int n, bool reuse) : lu(n), rhs(n), reuse_across_setups(reuse), gamma_j(reuse ? n : 0, reuse ? n : 0) {}
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
   Eigen::VectorXd rhs;
   sunindextype last_flag = 0;
+  bool reuse_across_setups;
+  Eigen::MatrixXd gamma_j;  ///< I - A of the factored matrix A = I - gamma J (when reusing)
+  bool factored = false;    ///< lu holds a valid factorisation
+  double scale = 1.0;       ///< 2 / (1 + gamma / gamma_factored): SUNDIALS' correction for a stale gamma
+  bool changed = false;     ///< the effective matrix changed since takeMatrixChanged() last read it
+  long factorizations = 0;
 };
 
 EigenLu& content(SUNLinearSolver s) { return *static_cast<EigenLu*>(s->content); }
@@ -35,10 +41,46 @@ EigenLu& content(SUNLinearSolver s) { return *static_cast<EigenLu*>(s->content);
 SUNLinearSolver_Type directType(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
 SUNLinearSolver_ID customId(SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; }
 
+/// gamma / gamma_factored when a = I - gamma J has the factored matrix's J (to rounding), else 0.
+double gammaRatioWithSameJacobian(const EigenLu& c, const Eigen::Map<const Eigen::MatrixXd>& a) {
+  if (!c.factored) return 0.0;
+  const double dd = c.gamma_j.squaredNorm();
+  if (!(dd > 0.0)) return 0.0;
+  double cross = 0.0, aa = 0.0;  // <I - a, gamma_j> and |I - a|^2, one pass
+  const Eigen::Index n = a.rows();
+  for (Eigen::Index j = 0; j < n; ++j)
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double d = (i == j ? 1.0 : 0.0) - a(i, j);
+      cross += d * c.gamma_j(i, j);
+      aa += d * d;
+    }
+  const double r = cross / dd;
+  // |D - r D_f|^2 = |D|^2 - r <D, D_f>: zero to rounding when J is the same (1e-12: J within 1e-6).
+  const double residual = aa - r * cross;
+  return residual <= 1e-12 * aa ? r : 0.0;
+}
+
 int luSetup(SUNLinearSolver s, SUNMatrix a) {
   EigenLu& c = content(s);
   const sunindextype n = SUNDenseMatrix_Rows(a);
-  c.lu.compute(Eigen::Map<const Eigen::MatrixXd>(SUNDenseMatrix_Data(a), n, n));
+  const Eigen::Map<const Eigen::MatrixXd> matrix(SUNDenseMatrix_Data(a), n, n);
+  if (c.reuse_across_setups) {
+    // The same Jacobian and a gamma within SUNDIALS' own tolerance for a stale Newton matrix
+    // (dgmax = 0.2): keep the factorisation, as the integrator would between its own setups.
+    const double r = gammaRatioWithSameJacobian(c, matrix);
+    if (r > 0.0 && std::abs(r - 1.0) <= 0.2) {
+      const double scale = 2.0 / (1.0 + r);
+      // A new gamma changes the iteration's convergence rate as a refactorisation would.
+      if (std::abs(scale - c.scale) > 1e-12) c.changed = true;
+      c.scale = scale;
+      return SUNLS_SUCCESS;
+    }
+  }
+  c.lu.compute(matrix);
+  ++c.factorizations;
+  c.changed = true;
+  c.scale = 1.0;
+  if (c.reuse_across_setups) c.gamma_j = Eigen::MatrixXd::Identity(n, n) - matrix;  // same size: no allocation
   // As SUNDIALS' own dense solver: an exactly zero pivot is a recoverable failure (the
   // integrator retries with a smaller step), reported with its 1-based column.
   const Eigen::MatrixXd& lu = c.lu.matrixLU();
@@ -46,8 +88,10 @@ int luSetup(SUNLinearSolver s, SUNMatrix a) {
   for (sunindextype k = 0; k < n; ++k)
     if (lu(k, k) == 0.0) {
       c.last_flag = k + 1;
+      c.factored = false;
       return SUNLS_LUFACT_FAIL;
     }
+  c.factored = true;
   return SUNLS_SUCCESS;
 }
 
@@ -55,6 +99,7 @@ int luSolve(SUNLinearSolver s, SUNMatrix, N_Vector x, N_Vector b, realtype) {
   EigenLu& c = content(s);
   c.rhs = view(b);  // x and b may be the same vector
   view(x) = c.lu.solve(c.rhs);
+  if (c.scale != 1.0) view(x) *= c.scale;
   return SUNLS_SUCCESS;
 }
 
@@ -69,7 +114,7 @@ int luFree(SUNLinearSolver s) {
 }
 }  // namespace
 
-SUNLinearSolver eigenDenseSolver(int n, const Context& ctx) {
+SUNLinearSolver eigenDenseSolver(int n, const Context& ctx, bool reuse_factorization) {
   SUNLinearSolver s = SUNLinSolNewEmpty(ctx.get());
   if (!s) throw std::runtime_error("SUNDIALS: out of memory for a linear solver");
   s->ops->gettype = directType;
@@ -78,9 +123,18 @@ SUNLinearSolver eigenDenseSolver(int n, const Context& ctx) {
   s->ops->solve = luSolve;
   s->ops->lastflag = luLastFlag;
   s->ops->free = luFree;
-  s->content = new EigenLu(n);
+  s->content = new EigenLu(n, reuse_factorization);
   return s;
 }
+
+bool takeMatrixChanged(SUNLinearSolver s) {
+  EigenLu& c = content(s);
+  const bool changed = c.changed;
+  c.changed = false;
+  return changed;
+}
+
+long factorizations(SUNLinearSolver s) { return content(s).factorizations; }
 
 void check(int flag, const char* what) {
   if (flag < 0) throw std::runtime_error(std::string("SUNDIALS setup failed in ") + what + " (flag " + std::to_string(flag) + ")");

@@ -48,7 +48,19 @@ inline Eigen::Map<Eigen::VectorXd> view(N_Vector v) { return {N_VGetArrayPointer
 /// column loops). Measured on the 18-DOF trot (39 states): the factorisations and back-solves were
 /// a quarter of the run in `perf` with SUNDIALS' solver (README, "Simulation work-precision").
 /// Nothing is allocated after construction. Owned by the caller: free with SUNLinSolFree.
-SUNLinearSolver eigenDenseSolver(int n, const Context& ctx);
+///
+/// reuse_factorization: a setup whose matrix I - gamma J has the last factored matrix's J (to
+/// rounding) and a gamma within 20 % keeps the factorisation and scales each solution by
+/// 2 / (1 + gamma / gamma_factored), as SUNDIALS does between its own setups. For ARKODE under a
+/// sampled controller: its Reset at every tick forces a setup (its `firststage`), though the
+/// cached Jacobian and the step, hence the matrix, have not changed.
+SUNLinearSolver eigenDenseSolver(int n, const Context& ctx, bool reuse_factorization = false);
+/// Whether the matrix the solves apply changed since the last call (a factorisation, or a kept one
+/// with another gamma scaling), and clears the flag: a Newton convergence-rate estimate is about
+/// one such matrix.
+bool takeMatrixChanged(SUNLinearSolver s);
+/// Factorisations so far.
+long factorizations(SUNLinearSolver s);
 
 /// Throws std::runtime_error naming the SUNDIALS call for a negative flag (a setup error).
 void check(int flag, const char* what);
