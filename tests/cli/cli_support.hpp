@@ -19,6 +19,12 @@ struct CommandResult {
   std::string out, err;
 };
 
+/// The whole file (binary: bytes as written).
+inline std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
 /// Runs `vmc ARGS` through the shell (so ARGS may redirect stdout), in folder `dir` when given.
 inline CommandResult vmc(const std::string& args, const fs::path& dir = {}) {
   const fs::path err_file = fs::temp_directory_path() / ("vmc_cli_err_" + std::to_string(::getpid()));
@@ -30,8 +36,7 @@ inline CommandResult vmc(const std::string& args, const fs::path& dir = {}) {
   size_t n;
   while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) out.append(buf.data(), n);
   const int status = pclose(pipe);
-  std::ifstream e(err_file);
-  std::string err((std::istreambuf_iterator<char>(e)), std::istreambuf_iterator<char>());
+  std::string err = slurp(err_file);
   fs::remove(err_file);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out, err};
 }
@@ -40,8 +45,7 @@ inline CommandResult vmc(const std::string& args, const fs::path& dir = {}) {
 /// part-way: the shipped 40 x 40 map takes about 30 ms since an analysis point costs 18 us, which a
 /// kill after 50 rows (polled every 5 ms), or a second run starting while the first one works, can miss.
 inline std::string slowSweepSpec() {
-  std::ifstream in(std::string(VMC_SOURCE_DIR) + "/configs/sweep-ks-wv.toml");
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string text = slurp(std::string(VMC_SOURCE_DIR) + "/configs/sweep-ks-wv.toml");
   for (size_t at; (at = text.find("count = 40")) != std::string::npos;) text.replace(at, 10, "count = 150");
   return text;
 }

@@ -39,11 +39,6 @@ const std::string kConfigs = std::string(VMC_SOURCE_DIR) + "/configs/";
 
 int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
 /// A fresh empty folder for one test.
 fs::path folder(const std::string& name) {
   const fs::path p = scratch(name);
