@@ -71,6 +71,8 @@ class ArkodeRk : public sundials::SundialsIntegrator {
   void create(double t);
   void errorWeights(N_Vector w) override { api_.get_err_weights(mem_, w); }
   static int convergenceTest(SUNNonlinearSolver nls, N_Vector, N_Vector del, realtype tol, N_Vector ewt, void* self_ptr);
+  static int linearSystem(realtype t, N_Vector y, N_Vector fy, SUNMatrix, SUNMatrix, booleantype jacobian_ok,
+                          booleantype* jacobian_current, realtype gamma, void* self_ptr, N_Vector, N_Vector, N_Vector);
 
   ArkodeMethod method_;
   const StepperApi& api_;
@@ -103,12 +105,29 @@ int ArkodeRk::convergenceTest(SUNNonlinearSolver nls, N_Vector, N_Vector del, re
   return SUN_NLS_CONTINUE;
 }
 
+/// ARKODE's linear system function (its arkLsLinSys with our cached Jacobian): a new Jacobian
+/// when ARKODE asks for one, and the Newton matrix I - gamma J named to the solver, which factors
+/// it only when it differs from the factored one. ARKODE's own would copy the saved Jacobian into
+/// the SUNMatrix, scale it and add I at every setup, one a tick under a sampled controller, before
+/// the solver could tell the matrix had not changed: 4 passes over n^2 entries for nothing.
+int ArkodeRk::linearSystem(realtype t, N_Vector y, N_Vector fy, SUNMatrix, SUNMatrix, booleantype jacobian_ok,
+                           booleantype* jacobian_current, realtype gamma, void* self_ptr, N_Vector, N_Vector, N_Vector) {
+  auto* self = static_cast<ArkodeRk*>(static_cast<SundialsIntegrator*>(self_ptr));
+  *jacobian_current = !jacobian_ok;
+  if (!jacobian_ok) {
+    self->errorWeights(self->weights_.get());
+    if (self->jacobian_.update(t, y, fy, self->weights_.get(), self->rhs_) != 0) return -1;
+  }
+  sundials::setNewtonMatrix(self->solver_, self->jacobian_.matrix(), self->jacobian_.version(), gamma);
+  return 0;
+}
+
 void ArkodeRk::create(double t) {
   if (method_.implicit) {
     mem_ = ARKStepCreate(nullptr, &rhsCallback, t, y_vec_.get(), ctx_.get());
     if (!mem_) throw std::runtime_error("ARKStep: out of memory");
     check(ARKStepSetTableNum(mem_, static_cast<ARKODE_DIRKTableID>(method_.table), ARKODE_ERK_NONE), "ARKStepSetTableNum");
-    matrix_ = SUNDenseMatrix(n_, n_, ctx_.get());
+    matrix_ = SUNDenseMatrix(n_, n_, ctx_.get());  // never written (linearSystem): it selects ARKODE's matrix-based path
     // keep_newton_matrix: the Newton matrix is kept across the Reset of every control tick while
     // the cached Jacobian and the step are unchanged, and with it the Newton iteration's
     // convergence-rate estimate (convergenceTest). Measured (README, "Simulation work-precision"):
@@ -122,7 +141,7 @@ void ArkodeRk::create(double t) {
     if (options_.keep_newton_matrix)
       check(SUNNonlinSolSetConvTestFn(newton_, &convergenceTest, this), "SUNNonlinSolSetConvTestFn");
     check(ARKStepSetLinearSolver(mem_, solver_, matrix_), "ARKStepSetLinearSolver");
-    check(ARKStepSetJacFn(mem_, &jacobianCallback), "ARKStepSetJacFn");
+    check(ARKStepSetLinSysFn(mem_, &linearSystem), "ARKStepSetLinSysFn");
     // Each stage's f from its Newton solution, f_i = (z_i - zhat_i) / (h gamma), instead of one more
     // evaluation per stage; and up to 5 Newton iterations before a convergence failure (ARKODE's
     // default 3 fails often on the friction's stick-slip, and each failure costs a smaller step

@@ -24,15 +24,22 @@ Vector::~Vector() { N_VDestroy(v_); }
 
 namespace {
 struct EigenLu {
-  EigenLu(int n, bool reuse) : lu(n), rhs(n), reuse_across_setups(reuse), gamma_j(reuse ? n : 0, reuse ? n : 0) {}
+  EigenLu(int n, bool reuse) : lu(n), rhs(n), newton(n, n), reuse_across_setups(reuse) {}
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
   Eigen::VectorXd rhs;
+  Eigen::MatrixXd newton;  ///< I - gamma J from setNewtonMatrix, before its factorisation
   sunindextype last_flag = 0;
   bool reuse_across_setups;
-  Eigen::MatrixXd gamma_j;  ///< I - A of the factored matrix A = I - gamma J (when reusing)
-  bool factored = false;    ///< lu holds a valid factorisation
-  double scale = 1.0;       ///< 2 / (1 + gamma / gamma_factored): SUNDIALS' correction for a stale gamma
-  bool changed = false;     ///< the effective matrix changed since takeMatrixChanged() last read it
+  // The Newton matrix named by setNewtonMatrix for the next setup (jacobian null: none).
+  const Eigen::MatrixXd* jacobian = nullptr;
+  long jacobian_version = -1;
+  double gamma = 0.0;
+  // The factored one.
+  bool factored = false;  ///< lu holds a valid factorisation
+  long factored_version = -1;
+  double factored_gamma = 0.0;
+  double scale = 1.0;    ///< 2 / (1 + gamma / gamma_factored): SUNDIALS' correction for a stale gamma
+  bool changed = false;  ///< the effective matrix changed since takeMatrixChanged() last read it
   long factorizations = 0;
 };
 
@@ -41,58 +48,54 @@ EigenLu& content(SUNLinearSolver s) { return *static_cast<EigenLu*>(s->content);
 SUNLinearSolver_Type directType(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
 SUNLinearSolver_ID customId(SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; }
 
-/// gamma / gamma_factored when a = I - gamma J has the factored matrix's J (to rounding), else 0.
-double gammaRatioWithSameJacobian(const EigenLu& c, const Eigen::Map<const Eigen::MatrixXd>& a) {
-  if (!c.factored) return 0.0;
-  const double dd = c.gamma_j.squaredNorm();
-  if (!(dd > 0.0)) return 0.0;
-  double cross = 0.0, aa = 0.0;  // <I - a, gamma_j> and |I - a|^2, one pass
-  const Eigen::Index n = a.rows();
-  for (Eigen::Index j = 0; j < n; ++j)
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const double d = (i == j ? 1.0 : 0.0) - a(i, j);
-      cross += d * c.gamma_j(i, j);
-      aa += d * d;
-    }
-  const double r = cross / dd;
-  // |D - r D_f|^2 = |D|^2 - r <D, D_f>: zero to rounding when J is the same (1e-12: J within 1e-6).
-  const double residual = aa - r * cross;
-  return residual <= 1e-12 * aa ? r : 0.0;
+/// The same Jacobian and a gamma within SUNDIALS' own tolerance for a stale Newton matrix
+/// (dgmax = 0.2): the factorisation is kept, as the integrator would between its own setups.
+bool keepFactorisation(EigenLu& c) {
+  if (!c.reuse_across_setups || !c.factored || c.jacobian_version != c.factored_version) return false;
+  const double r = c.gamma / c.factored_gamma;
+  if (!(std::abs(r - 1.0) <= 0.2)) return false;
+  const double scale = 2.0 / (1.0 + r);
+  // A new gamma changes the iteration's convergence rate as a refactorisation would.
+  if (std::abs(scale - c.scale) > 1e-12) c.changed = true;
+  c.scale = scale;
+  return true;
 }
 
-int luSetup(SUNLinearSolver s, SUNMatrix a) {
-  EigenLu& c = content(s);
-  const sunindextype n = SUNDenseMatrix_Rows(a);
-  const Eigen::Map<const Eigen::MatrixXd> matrix(SUNDenseMatrix_Data(a), n, n);
-  if (c.reuse_across_setups) {
-    // The same Jacobian and a gamma within SUNDIALS' own tolerance for a stale Newton matrix
-    // (dgmax = 0.2): keep the factorisation, as the integrator would between its own setups.
-    const double r = gammaRatioWithSameJacobian(c, matrix);
-    if (r > 0.0 && std::abs(r - 1.0) <= 0.2) {
-      const double scale = 2.0 / (1.0 + r);
-      // A new gamma changes the iteration's convergence rate as a refactorisation would.
-      if (std::abs(scale - c.scale) > 1e-12) c.changed = true;
-      c.scale = scale;
-      return SUNLS_SUCCESS;
-    }
-  }
+int factor(EigenLu& c, const Eigen::Ref<const Eigen::MatrixXd>& matrix) {
   c.lu.compute(matrix);
   ++c.factorizations;
   c.changed = true;
   c.scale = 1.0;
-  if (c.reuse_across_setups) c.gamma_j = Eigen::MatrixXd::Identity(n, n) - matrix;  // same size: no allocation
   // As SUNDIALS' own dense solver: an exactly zero pivot is a recoverable failure (the
   // integrator retries with a smaller step), reported with its 1-based column.
   const Eigen::MatrixXd& lu = c.lu.matrixLU();
   c.last_flag = 0;
-  for (sunindextype k = 0; k < n; ++k)
+  c.factored = false;
+  for (Eigen::Index k = 0; k < lu.rows(); ++k)
     if (lu(k, k) == 0.0) {
       c.last_flag = k + 1;
-      c.factored = false;
       return SUNLS_LUFACT_FAIL;
     }
   c.factored = true;
   return SUNLS_SUCCESS;
+}
+
+int luSetup(SUNLinearSolver s, SUNMatrix a) {
+  EigenLu& c = content(s);
+  if (!c.jacobian) {
+    const sunindextype n = SUNDenseMatrix_Rows(a);
+    c.factored_version = -1;  // a matrix of the caller's: never kept
+    return factor(c, Eigen::Map<const Eigen::MatrixXd>(SUNDenseMatrix_Data(a), n, n));
+  }
+  const Eigen::MatrixXd& j = *c.jacobian;
+  c.jacobian = nullptr;  // named for this setup only
+  if (keepFactorisation(c)) return SUNLS_SUCCESS;
+  // The operations and their order of SUNMatScaleAddI(-gamma, J): the same matrix to the bit.
+  c.newton = -c.gamma * j;
+  c.newton.diagonal().array() += 1.0;
+  c.factored_version = c.jacobian_version;
+  c.factored_gamma = c.gamma;
+  return factor(c, c.newton);
 }
 
 int luSolve(SUNLinearSolver s, SUNMatrix, N_Vector x, N_Vector b, realtype) {
@@ -127,6 +130,13 @@ SUNLinearSolver eigenDenseSolver(int n, const Context& ctx, bool reuse_factoriza
   return s;
 }
 
+void setNewtonMatrix(SUNLinearSolver s, const Eigen::MatrixXd& jacobian, long jacobian_version, double gamma) {
+  EigenLu& c = content(s);
+  c.jacobian = &jacobian;
+  c.jacobian_version = jacobian_version;
+  c.gamma = gamma;
+}
+
 bool takeMatrixChanged(SUNLinearSolver s) {
   EigenLu& c = content(s);
   const bool changed = c.changed;
@@ -141,34 +151,42 @@ void check(int flag, const char* what) {
 }
 
 int JacobianCache::fill(double t, N_Vector y, N_Vector fy, N_Vector error_weights, SUNMatrix jac, const Integrator::Rhs& rhs) {
+  if (update(t, y, fy, error_weights, rhs) != 0) return -1;
+  for (int j = 0; j < n_; ++j) Eigen::Map<Eigen::VectorXd>(SUNDenseMatrix_Column(jac, j), n_) = cached_.col(j);
+  return 0;
+}
+
+int JacobianCache::update(double t, N_Vector y, N_Vector fy, N_Vector error_weights, const Integrator::Rhs& rhs) {
   const bool reuse = fresh_restart_ && cached_mode_ == mode_ && t - cached_time_ < max_age_s_ && cached_.size() > 0;
   fresh_restart_ = false;
   if (reuse) {
     ++reuses_;
-  } else if (jacobian_) {
-    cached_.resize(n_, n_);
-    if (jacobian_(t, view(y), cached_) != 0) return -1;
-    ++evals_;
-    cached_time_ = t;
-    cached_mode_ = mode_;
-  } else {
-    const Eigen::Map<Eigen::VectorXd> yy = view(y), f0 = view(fy), w = view(error_weights);
-    const double srur = std::sqrt(std::numeric_limits<double>::epsilon());
-    cached_.resize(n_, n_);
-    yp_ = yy;
-    for (int j = 0; j < n_; ++j) {
-      const double inc = srur * std::max(std::abs(yy(j)), 1.0 / w(j));
-      yp_(j) = yy(j) + inc;
-      if (rhs(t, yp_, fp_) != 0) return -1;
-      cached_.col(j) = (fp_ - f0) / inc;
-      yp_(j) = yy(j);
-    }
-    ++evals_;
-    cached_time_ = t;
-    cached_mode_ = mode_;
+    return 0;
   }
-  for (int j = 0; j < n_; ++j) Eigen::Map<Eigen::VectorXd>(SUNDenseMatrix_Column(jac, j), n_) = cached_.col(j);
-  return cached_.allFinite() ? 0 : -1;
+  cached_.resize(n_, n_);
+  if (evaluate(t, y, fy, error_weights, rhs) != 0 || !cached_.allFinite()) {
+    cached_.resize(0, 0);  // never reused
+    return -1;
+  }
+  ++evals_;
+  cached_time_ = t;
+  cached_mode_ = mode_;
+  return 0;
+}
+
+int JacobianCache::evaluate(double t, N_Vector y, N_Vector fy, N_Vector error_weights, const Integrator::Rhs& rhs) {
+  if (jacobian_) return jacobian_(t, view(y), cached_);
+  const Eigen::Map<Eigen::VectorXd> yy = view(y), f0 = view(fy), w = view(error_weights);
+  const double srur = std::sqrt(std::numeric_limits<double>::epsilon());
+  yp_ = yy;
+  for (int j = 0; j < n_; ++j) {
+    const double inc = srur * std::max(std::abs(yy(j)), 1.0 / w(j));
+    yp_(j) = yy(j) + inc;
+    if (rhs(t, yp_, fp_) != 0) return -1;
+    cached_.col(j) = (fp_ - f0) / inc;
+    yp_(j) = yy(j);
+  }
+  return 0;
 }
 
 int SundialsIntegrator::rhsCallback(double t, N_Vector y, N_Vector ydot, void* self_ptr) {

@@ -49,12 +49,20 @@ inline Eigen::Map<Eigen::VectorXd> view(N_Vector v) { return {N_VGetArrayPointer
 /// a quarter of the run in `perf` with SUNDIALS' solver (README, "Simulation work-precision").
 /// Nothing is allocated after construction. Owned by the caller: free with SUNLinSolFree.
 ///
-/// reuse_factorization: a setup whose matrix I - gamma J has the last factored matrix's J (to
-/// rounding) and a gamma within 20 % keeps the factorisation and scales each solution by
+/// A setup factors the SUNMatrix it is given (CVODE: its own I - gamma J), unless the caller
+/// named the Newton matrix with setNewtonMatrix() since the last setup (ARKODE).
+///
+/// reuse_factorization: a setup of the same Jacobian (setNewtonMatrix's version) with a gamma
+/// within 20 % of the factored one keeps the factorisation and scales each solution by
 /// 2 / (1 + gamma / gamma_factored), as SUNDIALS does between its own setups. For ARKODE under a
 /// sampled controller: its Reset at every tick forces a setup (its `firststage`), though the
 /// cached Jacobian and the step, hence the matrix, have not changed.
 SUNLinearSolver eigenDenseSolver(int n, const Context& ctx, bool reuse_factorization = false);
+/// The next setup of `s` (from eigenDenseSolver) factors I - gamma J, J = `jacobian`, which must
+/// stay alive until then; the SUNMatrix passed to that setup is ignored. `jacobian_version`
+/// identifies J: equal versions promise an equal matrix (how a kept factorisation is recognised
+/// without comparing n^2 entries).
+void setNewtonMatrix(SUNLinearSolver s, const Eigen::MatrixXd& jacobian, long jacobian_version, double gamma);
 /// Whether the matrix the solves apply changed since the last call (a factorisation, or a kept one
 /// with another gamma scaling), and clears the flag: a Newton convergence-rate estimate is about
 /// one such matrix.
@@ -86,12 +94,21 @@ class JacobianCache {
   /// Writes the Jacobian into `jac` (dense n x n). Returns 0, or -1 when it is not finite or the
   /// right-hand side failed on a perturbed state.
   int fill(double t, N_Vector y, N_Vector fy, N_Vector error_weights, SUNMatrix jac, const Integrator::Rhs& rhs);
+  /// As fill(), leaving the Jacobian in matrix() (no copy).
+  int update(double t, N_Vector y, N_Vector fy, N_Vector error_weights, const Integrator::Rhs& rhs);
+  /// The Jacobian of the last fill() or update().
+  const Eigen::MatrixXd& matrix() const { return cached_; }
+  /// Changes whenever matrix() does (each evaluation; a reuse keeps it).
+  long version() const { return evals_; }
   long evaluations() const { return evals_; }
   /// Evaluations by difference quotients (n right-hand sides each).
   long differenceQuotientEvaluations() const { return jacobian_ ? 0 : evals_; }
   long reuses() const { return reuses_; }
 
  private:
+  /// A fresh Jacobian into cached_ (sized n x n): 0, or the failure of a right-hand side.
+  int evaluate(double t, N_Vector y, N_Vector fy, N_Vector error_weights, const Integrator::Rhs& rhs);
+
   int n_;
   double max_age_s_;
   Integrator::Jacobian jacobian_;

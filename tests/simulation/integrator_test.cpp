@@ -142,47 +142,61 @@ TEST(EigenDenseSolver, SolvesTheNewtonSystemAndReportsAZeroPivotAsRecoverable) {
 }
 
 // The factorisation kept across setups (ARKODE's Reset at every control tick): the same Jacobian
-// with gamma within 20 % keeps it, and the solution gets SUNDIALS' stale-gamma scaling
-// 2 / (1 + gamma / gamma_factored); another Jacobian, or gamma beyond 20 %, refactors.
+// (setNewtonMatrix's version) with gamma within 20 % keeps it, and the solution gets SUNDIALS'
+// stale-gamma scaling 2 / (1 + gamma / gamma_factored); another Jacobian, or gamma beyond 20 %,
+// refactors; a SUNMatrix of the caller's (CVODE) is always factored.
 TEST(EigenDenseSolver, KeepsTheFactorisationForTheSameJacobianAndACloseGamma) {
   const sundials::Context ctx;
   const int n = 4;
   SUNMatrix a = SUNDenseMatrix(n, n, ctx.get());
   SUNLinearSolver solver = sundials::eigenDenseSolver(n, ctx, /*reuse_factorization=*/true);
   const Eigen::MatrixXd jacobian = Eigen::MatrixXd::Random(n, n) - 4.0 * Eigen::MatrixXd::Identity(n, n);
-  const auto newtonMatrix = [&](const Eigen::MatrixXd& j, double gamma) {
-    const Eigen::MatrixXd m = Eigen::MatrixXd::Identity(n, n) - gamma * j;
-    for (int c = 0; c < n; ++c) Eigen::Map<Eigen::VectorXd>(SUNDenseMatrix_Column(a, c), n) = m.col(c);
-    return m;
+  const auto newtonMatrix = [&](const Eigen::MatrixXd& j, double gamma) -> Eigen::MatrixXd {
+    return Eigen::MatrixXd::Identity(n, n) - gamma * j;
   };
-  sundials::Vector x(n, ctx), b(n, ctx);
-  sundials::view(b.get()) = Eigen::VectorXd::LinSpaced(n, 1.0, 2.0);
-  const Eigen::MatrixXd factored = newtonMatrix(jacobian, 0.1);
-  ASSERT_EQ(SUNLinSolSetup(solver, a), SUNLS_SUCCESS);
+  const auto solve = [&](const Eigen::VectorXd& rhs) {
+    sundials::Vector x(n, ctx), b(n, ctx);
+    sundials::view(b.get()) = rhs;
+    EXPECT_EQ(SUNLinSolSolve(solver, a, x.get(), b.get(), 0.0), SUNLS_SUCCESS);
+    return Eigen::VectorXd(sundials::view(x.get()));
+  };
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, 1.0, 2.0);
+  sundials::setNewtonMatrix(solver, jacobian, /*version=*/1, 0.1);
+  ASSERT_EQ(SUNLinSolSetup(solver, a), SUNLS_SUCCESS);  // `a` is never read: left uninitialised
   EXPECT_TRUE(sundials::takeMatrixChanged(solver));
   EXPECT_FALSE(sundials::takeMatrixChanged(solver));  // the flag is cleared by reading it
+  EXPECT_LT((newtonMatrix(jacobian, 0.1) * solve(b) - b).norm(), 1e-12);
 
-  newtonMatrix(jacobian, 0.1);  // the same matrix again: nothing changes
+  sundials::setNewtonMatrix(solver, jacobian, 1, 0.1);  // the same matrix again: nothing changes
   ASSERT_EQ(SUNLinSolSetup(solver, a), SUNLS_SUCCESS);
   EXPECT_FALSE(sundials::takeMatrixChanged(solver));
-  newtonMatrix(jacobian, 0.11);  // gamma 10 % larger: the factorisation kept, the scaling changed
+  sundials::setNewtonMatrix(solver, jacobian, 1, 0.11);  // gamma 10 % larger: kept, the scaling changed
   ASSERT_EQ(SUNLinSolSetup(solver, a), SUNLS_SUCCESS);
   EXPECT_TRUE(sundials::takeMatrixChanged(solver));
   EXPECT_EQ(sundials::factorizations(solver), 1);
-  ASSERT_EQ(SUNLinSolSolve(solver, a, x.get(), b.get(), 0.0), SUNLS_SUCCESS);
-  const Eigen::VectorXd stale = factored.partialPivLu().solve(sundials::view(b.get())) * (2.0 / (1.0 + 1.1));
-  EXPECT_LT((sundials::view(x.get()) - stale).norm(), 1e-12 * stale.norm());
+  const Eigen::VectorXd stale = newtonMatrix(jacobian, 0.1).partialPivLu().solve(b) * (2.0 / (1.0 + 1.1));
+  EXPECT_LT((solve(b) - stale).norm(), 1e-12 * stale.norm());
 
-  newtonMatrix(jacobian, 0.13);  // 30 % from the factored gamma: refactored
+  sundials::setNewtonMatrix(solver, jacobian, 1, 0.13);  // 30 % from the factored gamma: refactored
   ASSERT_EQ(SUNLinSolSetup(solver, a), SUNLS_SUCCESS);
   EXPECT_TRUE(sundials::takeMatrixChanged(solver));
+  EXPECT_EQ(sundials::factorizations(solver), 2);
   const Eigen::MatrixXd other = jacobian + 1e-3 * Eigen::MatrixXd::Ones(n, n);
-  const Eigen::MatrixXd exact = newtonMatrix(other, 0.13);  // another Jacobian, same gamma: refactored
+  sundials::setNewtonMatrix(solver, other, 2, 0.13);  // another Jacobian, same gamma: refactored
   ASSERT_EQ(SUNLinSolSetup(solver, a), SUNLS_SUCCESS);
   EXPECT_TRUE(sundials::takeMatrixChanged(solver));
   EXPECT_EQ(sundials::factorizations(solver), 3);
-  ASSERT_EQ(SUNLinSolSolve(solver, a, x.get(), b.get(), 0.0), SUNLS_SUCCESS);
-  EXPECT_LT((exact * sundials::view(x.get()) - sundials::view(b.get())).norm(), 1e-12);
+  EXPECT_LT((newtonMatrix(other, 0.13) * solve(b) - b).norm(), 1e-12);
+
+  // A matrix of the caller's, twice the same: factored each time, and the named one forgotten.
+  const Eigen::MatrixXd own = newtonMatrix(other, 0.13);
+  for (int c = 0; c < n; ++c) Eigen::Map<Eigen::VectorXd>(SUNDenseMatrix_Column(a, c), n) = own.col(c);
+  ASSERT_EQ(SUNLinSolSetup(solver, a), SUNLS_SUCCESS);
+  ASSERT_EQ(SUNLinSolSetup(solver, a), SUNLS_SUCCESS);
+  EXPECT_EQ(sundials::factorizations(solver), 5);
+  sundials::setNewtonMatrix(solver, other, 2, 0.13);  // its version no longer matches what is factored
+  ASSERT_EQ(SUNLinSolSetup(solver, a), SUNLS_SUCCESS);
+  EXPECT_EQ(sundials::factorizations(solver), 6);
   SUNLinSolFree(solver);
   SUNMatDestroy(a);
 }
