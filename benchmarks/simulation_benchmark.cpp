@@ -172,7 +172,7 @@ struct Baseline {
   Run cvode_reference, mujoco_reference, mujoco_1ms;
   double bare_mj_step_cpu_per_sim_s = 0.0;
 };
-const Baseline& baseline(const std::string& scenario) {
+Baseline& baseline(const std::string& scenario) {
   static std::map<std::string, std::unique_ptr<Baseline>> cache;
   auto& b = cache[scenario];
   if (!b) {
@@ -186,13 +186,17 @@ const Baseline& baseline(const std::string& scenario) {
 }
 
 void workPrecision(benchmark::State& state, const std::string& scenario, const Config& c) {
-  const Baseline& base = baseline(scenario);
+  Baseline& base = baseline(scenario);
   Run run;
   for (auto _ : state) run = simulateBest(scenario, c);
   if (!run.sim.complete) {
     state.SkipWithError(run.sim.failure.c_str());
     return;
   }
+  // MuJoCo's own 1 ms row (each scenario's first) runs the divisor's
+  // configuration again: the divisor is the least of all four runs, so that one disturbed baseline
+  // run (21.7 against 14.1 ms once, on Stupid Walking) cannot flatter every ratio after it.
+  if (c.mujoco && c.timestep_s == 0.001 && run.cpu_s < base.mujoco_1ms.cpu_s) base.mujoco_1ms = run;
   const double wall = run.sim.wall_s / kSimulated_s, cpu = run.cpu_s / kSimulated_s;
   const double ratio = cpu / (base.mujoco_1ms.cpu_s / kSimulated_s);
   const double error = rootError(run, c.mujoco ? base.mujoco_reference : base.cvode_reference);
@@ -221,6 +225,8 @@ const bool kRegistered = [] {
   const std::vector<std::pair<double, double>> tolerances = {{1e-6, 1e-8}, {3e-5, 3e-7}, {1e-4, 1e-6}, {1e-3, 1e-5}};
   for (const char* integrator : {"cvode-bdf", "dirk-ark32", "dirk-esdirk43", "dirk-sdirk21"})
     for (const auto& [rtol, atol] : tolerances) configs.push_back(cvodeEngine(integrator, rtol, atol));
+  // The quadruped scenarios' own default (quadruped_scenarios.cpp: rtol 1e-5 with their atol 1e-6).
+  configs.push_back(cvodeEngine("dirk-ark32", 1e-5, 1e-6));
   // The explicit pairs are stability-limited by the friction's stiffness: one tolerance suffices.
   for (const char* integrator : {"erk-bs32", "erk-dp54"}) configs.push_back(cvodeEngine(integrator, 1e-4, 1e-6));
   // The default method with ARKODE's own restart (Newton matrix and rate estimate forgotten at

@@ -252,6 +252,36 @@ TEST(FrequencyResponse, SingularValuesOfRotatedDiagonal) {
   EXPECT_NEAR(minSingularValue(m), 1.0, 1e-13);
 }
 
+// Against Eigen's one-sided Jacobi SVD (a different algorithm, high relative accuracy), on
+// square, tall and wide random matrices, and on a column-graded one whose singular values span
+// eleven decades: equal to a few ulps relative, down to the smallest (the reduction to a
+// bidiagonal keeps a graded matrix's small values, and dqds keeps the bidiagonal's).
+TEST(FrequencyResponse, SingularValuesMatchTheJacobiSvdRelativelyEvenWhenGraded) {
+  std::mt19937 rng(10);
+  std::normal_distribution<double> normal;
+  const auto random = [&](int rows, int cols) {
+    MatrixXcd m(rows, cols);
+    for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = Complex(normal(rng), normal(rng));
+    return m;
+  };
+  const auto relative = [](const Eigen::VectorXd& got, const Eigen::VectorXd& want) {
+    return ((got - want).array() / want.array()).abs().maxCoeff();
+  };
+  for (const auto& [rows, cols] : std::vector<std::pair<int, int>>{{12, 12}, {7, 3}, {3, 7}, {2, 1}, {1, 4}}) {
+    const MatrixXcd m = random(rows, cols);
+    const Eigen::VectorXd want = Eigen::JacobiSVD<MatrixXcd>(m).singularValues();
+    const Eigen::VectorXd got = singularValues(m);
+    ASSERT_EQ(got.size(), want.size()) << rows << "x" << cols;
+    EXPECT_LT(relative(got, want), 1e-13) << rows << "x" << cols;
+  }
+  MatrixXcd graded = random(12, 12);
+  for (int j = 0; j < 12; ++j) graded.col(j) *= std::pow(10.0, -j);
+  const Eigen::VectorXd want = Eigen::JacobiSVD<MatrixXcd>(graded).singularValues();
+  ASSERT_LT(want(11), 1e-9 * want(0));
+  EXPECT_LT(relative(singularValues(graded), want), 1e-13);
+  EXPECT_LT(relative(singularValues(graded.adjoint()), want), 1e-13);
+}
+
 TEST(FrequencyResponse, SingularValuesOfRectangularAndSingularMatrices) {
   std::mt19937 rng(9);
   // 3x2 with singular values 5 and 0.5.
