@@ -225,8 +225,6 @@ const bool kRegistered = [] {
   const std::vector<std::pair<double, double>> tolerances = {{1e-6, 1e-8}, {3e-5, 3e-7}, {1e-4, 1e-6}, {1e-3, 1e-5}};
   for (const char* integrator : {"cvode-bdf", "dirk-ark32", "dirk-esdirk43", "dirk-sdirk21"})
     for (const auto& [rtol, atol] : tolerances) configs.push_back(cvodeEngine(integrator, rtol, atol));
-  // The quadruped scenarios' own default (quadruped_scenarios.cpp: rtol 1e-5 with their atol 1e-6).
-  configs.push_back(cvodeEngine("dirk-ark32", 1e-5, 1e-6));
   // The explicit pairs are stability-limited by the friction's stiffness: one tolerance suffices.
   for (const char* integrator : {"erk-bs32", "erk-dp54"}) configs.push_back(cvodeEngine(integrator, 1e-4, 1e-6));
   // The default method with ARKODE's own restart (Newton matrix and rate estimate forgotten at

@@ -89,9 +89,8 @@ SimCommand::SimCommand(CLI::App& parent) {
   for (const auto& m : integratorNames()) methods += "\n    " + m.name + ": " + m.description;
   app_->add_option("--integrator", integrator_,
                    "cvode engine's integrator (default: " + defaultIntegrator(ControlMode::kSampled) + " for sampled control, " +
-                       "the quadruped's (trot-*) dirk-ark32; " + defaultIntegrator(ControlMode::kContinuous) +
-                       " for continuous):" + methods);
-  app_->add_option("--rtol", rtol_, "integrator relative tolerance (default: the scenario's, 1e-6; trot-*: 1e-5)");
+                       defaultIntegrator(ControlMode::kContinuous) + " for continuous):" + methods);
+  app_->add_option("--rtol", rtol_, "integrator relative tolerance (default: the scenario's, 1e-6)");
   app_->add_option("--atol", atol_, "integrator absolute tolerance, in the state's units (m, rad, m/s, N m ...; default: "
                                     "the scenario's, 1e-8 or 1e-6)");
   app_->add_option("--timestep", timestep_, "mujoco engine's timestep, s; must divide the 1 ms control period "

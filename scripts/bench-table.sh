@@ -37,7 +37,7 @@ echo "bench-table: analysis rows (medians of 3; Octave peer if installed)" >&2
   --benchmark_filter='^(AnalysisChapterEightPoint|FrequencyResponseSisoClosedLoopActual|FrequencyResponseMimo12x12/24|Sigma12x12FullPipeline)$' \
   --benchmark_out="$out/analysis.json" --benchmark_out_format=json > "$out/analysis.txt"
 echo "bench-table: simulation rows (work-precision, the trot's first 10 s)" >&2
-"$bench" --benchmark_filter='^(WorkPrecision/(stupid-walking|trot-omni)/(mujoco-euler/dt=0.001|dirk-esdirk43/rtol=(1e-06|3e-05|0.0001|0.001),atol=[^,/]*|dirk-esdirk43/rtol=1e-06,atol=1e-08,newton=fresh|cvode-bdf/rtol=0.0001,atol=[^,/]*)|WorkPrecision/trot-omni/dirk-ark32/rtol=(1e-05|0.0001|0.001),atol=[^,/]*|BM_TrotOmniCvodeAgainstMujoco)(/iterations:1)?$' \
+"$bench" --benchmark_filter='^(WorkPrecision/(stupid-walking|trot-omni)/(mujoco-euler/dt=0.001|dirk-esdirk43/rtol=(1e-06|3e-05|0.0001|0.001),atol=[^,/]*|dirk-esdirk43/rtol=1e-06,atol=1e-08,newton=fresh|cvode-bdf/rtol=0.0001,atol=[^,/]*)|WorkPrecision/trot-omni/dirk-ark32/rtol=(0.0001|0.001),atol=[^,/]*|BM_TrotOmniCvodeAgainstMujoco)(/iterations:1)?$' \
   --benchmark_out="$out/simulation.json" --benchmark_out_format=json > "$out/simulation.txt"
 
 # --- Sweeps: one rank, two ranks; wall of the whole command, CPU of each rank.
@@ -95,9 +95,10 @@ for cfg in "dirk-esdirk43/rtol=1e-06,atol=1e-08" "cvode-bdf/rtol=0.0001,atol=1e-
 done
 trot=BM_TrotOmniCvodeAgainstMujoco/iterations:1
 trot_rt=$(js simulation "$trot" cvode_cpu_real_time_factor)
-row "trot-omni (18 DOF), × real time (CPU), default engine (dirk-ark32, rtol 1e-5), first 10 s; peer: MuJoCo 1 ms" "$(fmt "$trot_rt")" "$(fmt "$(js simulation "$trot" mujoco_cpu_real_time_factor)")" "$(fmt "$(js simulation "$trot" cvode_over_mujoco_cpu)") × MuJoCo" "≥ 10" "$(met "$trot_rt" '>=' 10)"
-# The quadruped's default (dirk-ark32, rtol 1e-5) first, then the general default and its variants.
-for cfg in "dirk-ark32/rtol=1e-05,atol=1e-06" "dirk-ark32/rtol=0.0001,atol=1e-06" "dirk-ark32/rtol=0.001,atol=1e-05" "dirk-esdirk43/rtol=1e-06,atol=1e-08" "dirk-esdirk43/rtol=1e-06,atol=1e-08,newton=fresh" "dirk-esdirk43/rtol=0.0001,atol=1e-06" "dirk-esdirk43/rtol=0.001,atol=1e-05"; do
+row "trot-omni (18 DOF), × real time (CPU), default engine, first 10 s; peer: MuJoCo 1 ms" "$(fmt "$trot_rt")" "$(fmt "$(js simulation "$trot" mujoco_cpu_real_time_factor)")" "$(fmt "$(js simulation "$trot" cvode_over_mujoco_cpu)") × MuJoCo" "≥ 10" "$(met "$trot_rt" '>=' 10)"
+# The default, its variants, then the three-stage dirk-ark32 (the cheapest on the trot's first
+# second with ideal actuators; scripts/trot-accuracy.sh for 10 s and other actuators).
+for cfg in "dirk-esdirk43/rtol=1e-06,atol=1e-08" "dirk-esdirk43/rtol=1e-06,atol=1e-08,newton=fresh" "dirk-esdirk43/rtol=0.0001,atol=1e-06" "dirk-esdirk43/rtol=0.001,atol=1e-05" "dirk-ark32/rtol=0.0001,atol=1e-06" "dirk-ark32/rtol=0.001,atol=1e-05"; do
   n="WorkPrecision/trot-omni/$cfg/iterations:1"
   row "trot-omni, first 1 s, $cfg, error $(fmt "$(js simulation "$n" error_m)") m, × real time" "$(fmt "$(js simulation "$n" faster_than_real_time)")" "" "$(fmt "$(js simulation "$n" ratio_vs_mujoco)") × MuJoCo" "≥ 10" "$(met "$(js simulation "$n" faster_than_real_time)" '>=' 10)"
 done

@@ -57,9 +57,8 @@ std::string integratorNameList() {
 }
 
 void validate(const IntegratorOptions& o) {
-  for (const std::string& method : {o.method, o.sampled_method})
-    if (!method.empty() && !findMethod(method))
-      throw ParameterError("integrator '" + method + "'", "is not known (known: " + integratorNameList() + ")");
+  if (!o.method.empty() && !findMethod(o.method))
+    throw ParameterError("integrator '" + o.method + "'", "is not known (known: " + integratorNameList() + ")");
   requirePositive("rtol", o.relative_tolerance, "relative tolerance");
   requirePositive("atol", o.absolute_tolerance, "absolute tolerance");
   requireNonNegative("max_step", o.max_step_s, "s");

@@ -28,9 +28,6 @@ namespace vmc {
 struct IntegratorOptions {
   /// Which integrator (integratorNames()); "" = the simulator's default for the control mode.
   std::string method;
-  /// With `method` empty under the sampled controller: this one instead of defaultIntegrator's
-  /// ("": defaultIntegrator's). A scenario's own measured choice (the quadruped's dirk-ark32).
-  std::string sampled_method;
   double relative_tolerance = 1e-6;
   double absolute_tolerance = 1e-8;
   long max_steps_per_call = 100000;   ///< steps allowed toward one output time (CVODE's mxstep)

@@ -84,7 +84,7 @@ SimulationResult simulate(RobotSystem& sys, const Eigen::VectorXd& qpos0, const 
   const Command* const held_or_null = sampled ? &held : nullptr;  // continuous: evaluate inside the RHS
 
   IntegratorOptions io = o.integrator;
-  if (io.method.empty()) io.method = sampled && !io.sampled_method.empty() ? io.sampled_method : defaultIntegrator(o.control);
+  if (io.method.empty()) io.method = defaultIntegrator(o.control);
   const long step_budget = io.max_total_steps > 0 ? io.max_total_steps : defaultStepBudget(o.t_end_s);
   // The wall-clock budget is checked inside the right-hand side (every 256 evaluations), so that
   // a run stuck in one control tick ends too.

@@ -183,16 +183,6 @@ ScenarioSetup trotSetup(const ScenarioParameters& p, std::vector<TrotCommand> co
   s.default_actuator = "ideal";  // the paper's robot is hydraulic
   s.options.t_end_s = t_end_s;
   s.options.trace_period_s = 0.01;
-  // Chosen by measurement (README, "Simulation work-precision"; 10 s of trot-omni with 2.5 s
-  // segments against dirk-esdirk43 at rtol 1e-9, atol 1e-11): dirk-ark32 at rtol 1e-5 keeps the
-  // torso within 1.2e-5 m of it over the 10 s, as the general default, dirk-esdirk43 at rtol 1e-6,
-  // does (8.6e-6 m), for two thirds of its CPU: one ESDIRK 3(2) step a 1 ms tick, three implicit
-  // stages, is what the trot needs. Not looser: at rtol 1e-4 (5e-5 m over the 10 s, half the CPU)
-  // a 1.047 m/s trot-speed command falls that every tighter run, of either method, carries
-  // (trot-speed --search then finds 1.01 m/s instead of 1.05): near the edge of a fall the
-  // integration error decides. Continuous control keeps CVODE BDF.
-  s.options.integrator.sampled_method = "dirk-ark32";
-  s.options.integrator.relative_tolerance = 1e-5;
   s.options.integrator.absolute_tolerance = 1e-6;
   s.options.trace_points = kTracePoints;
   const GroundProfile ground = s.robot.ground;

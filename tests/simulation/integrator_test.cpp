@@ -379,33 +379,6 @@ TEST(Engines, SampledDefaultIsTheOneStepMethodAndContinuousKeepsBdf) {
   EXPECT_TRUE(known) << sampled;
 }
 
-// A scenario's own sampled-control method (the quadruped's dirk-ark32) replaces the default
-// under the sampled controller only; a --integrator choice replaces both; a misspelt one is refused.
-TEST(Engines, AScenariosSampledMethodAppliesToSampledControlOnly) {
-  ScenarioSetup setup;
-  SimulationOptions o = stupidWalking(setup);
-  o.t_end_s = 0.05;
-  o.integrator.sampled_method = "dirk-sdirk21";
-  const auto run = [&] {
-    RobotSystem sys(setup.robot, *setup.controller);
-    return simulate(sys, setup.qpos0, setup.qvel0, o).integrator;
-  };
-  EXPECT_EQ(run(), "dirk-sdirk21");
-  o.control = ControlMode::kContinuous;
-  EXPECT_EQ(run(), defaultIntegrator(ControlMode::kContinuous));
-  o.control = ControlMode::kSampled;
-  o.integrator.method = "dirk-ark32";
-  EXPECT_EQ(run(), "dirk-ark32");
-  o.integrator.sampled_method = "dirk-ark23";
-  EXPECT_THROW(validate(o.integrator), ParameterError);
-  const ScenarioRun trot = runScenario(findScenario("trot-impact"), [] {
-    ScenarioRunOptions r;
-    r.t_end_s = 0.05;
-    return r;
-  }());
-  EXPECT_EQ(trot.sim.integrator, "dirk-ark32");
-}
-
 TEST(MujocoStepper, ItsTimestepDividesTheControlPeriodAndTheControllerStillRunsAtTheTicks) {
   ScenarioSetup setup;
   SimulationOptions o = stupidWalking(setup);
