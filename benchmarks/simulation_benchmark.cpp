@@ -193,9 +193,9 @@ void workPrecision(benchmark::State& state, const std::string& scenario, const C
     state.SkipWithError(run.sim.failure.c_str());
     return;
   }
-  // MuJoCo's own 1 ms row (each scenario's first) runs the divisor's
-  // configuration again: the divisor is the least of all four runs, so that one disturbed baseline
-  // run (21.7 against 14.1 ms once, on Stupid Walking) cannot flatter every ratio after it.
+  // MuJoCo's own 1 ms row (each scenario's first) runs the divisor's configuration again: the
+  // divisor is the least of all four runs, so that one disturbed baseline run (21.7 against
+  // 14.1 ms once, on Stupid Walking) cannot flatter every ratio after it.
   if (c.mujoco && c.timestep_s == 0.001 && run.cpu_s < base.mujoco_1ms.cpu_s) base.mujoco_1ms = run;
   const double wall = run.sim.wall_s / kSimulated_s, cpu = run.cpu_s / kSimulated_s;
   const double ratio = cpu / (base.mujoco_1ms.cpu_s / kSimulated_s);

@@ -106,10 +106,12 @@ int ArkodeRk::convergenceTest(SUNNonlinearSolver nls, N_Vector, N_Vector del, re
 }
 
 /// ARKODE's linear system function (its arkLsLinSys with our cached Jacobian): a new Jacobian
-/// when ARKODE asks for one, and the Newton matrix I - gamma J named to the solver, which factors
-/// it only when it differs from the factored one. ARKODE's own would copy the saved Jacobian into
-/// the SUNMatrix, scale it and add I at every setup, one a tick under a sampled controller, before
-/// the solver could tell the matrix had not changed: 4 passes over n^2 entries for nothing.
+/// when ARKODE asks for one, and the Newton matrix I - gamma J named to the solver, which forms and
+/// factors it only when it differs from the factored one. ARKODE's own copied the Jacobian into the
+/// SUNMatrix (and, when new, out to its saved copy), scaled it and added I at every setup, one a
+/// tick under a sampled controller, before the solver compared it with the factored one: 3 to 5
+/// passes over n^2 entries where nothing had changed. Measured (whole runs, interleaved): 10 % of
+/// the CPU of trot-omni and stupid-walking, 7 % of knee-bends.
 int ArkodeRk::linearSystem(realtype t, N_Vector y, N_Vector fy, SUNMatrix, SUNMatrix, booleantype jacobian_ok,
                            booleantype* jacobian_current, realtype gamma, void* self_ptr, N_Vector, N_Vector, N_Vector) {
   auto* self = static_cast<ArkodeRk*>(static_cast<SundialsIntegrator*>(self_ptr));
