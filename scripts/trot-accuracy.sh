@@ -3,7 +3,7 @@
 # 10 s of trot-omni with 2.5 s segments (in place, forward, left, yaw; the 10 s of bench-table's
 # trot row), each configuration's torso position against a reference run (dirk-esdirk43 at
 # rtol 1e-9, atol 1e-11), largest distance over the trace's rows (every 10 ms), and the CPU time
-# of the whole command (user + system).
+# (user + system) of a second run of the same command without --out.
 #
 #   scripts/build.sh && scripts/trot-accuracy.sh [OUT_DIR] [-- extra vmc sim options, e.g. --actuator sea]
 #
