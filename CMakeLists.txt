@@ -56,6 +56,7 @@ add_library(vmc_analysis
   lti/transfer_function.cpp
   lti/state_space.cpp
   lti/frequency_response.cpp
+  lti/singular_values.cpp
   lti/time_response.cpp
   analysis/realisability/linear_vmc_system.cpp
   analysis/realisability/frequency_search.cpp
@@ -79,14 +80,15 @@ add_library(vmc_analysis
 )
 target_include_directories(vmc_analysis PUBLIC ${VMC_INCLUDE_ROOT})
 target_link_libraries(vmc_analysis PUBLIC Eigen3::Eigen)
-# LAPACK (through LAPACKE, OpenBLAS underneath): zgesdd for all singular values, measured several
-# times faster than Eigen's JacobiSVD on 12x12 complex matrices, and dggevx for the zeros of the
+# LAPACK (through LAPACKE, OpenBLAS underneath): dqds (dlasq1) for all singular values after our
+# own bidiagonal reduction, measured 10x faster than Eigen's JacobiSVD and 1.5x faster than zgesdd
+# on 12x12 complex matrices; zgemm for the modal frequency response; and dggevx for the zeros of the
 # passivity Hamiltonian pencil, where Eigen's real QZ does not converge (README, "Performance").
 # Optional: without it the build uses Eigen.
 find_library(VMC_LAPACKE_LIBRARY lapacke)
 find_library(VMC_OPENBLAS_LIBRARY openblas)
 if(VMC_LAPACKE_LIBRARY AND VMC_OPENBLAS_LIBRARY)
-  set_source_files_properties(lti/frequency_response.cpp lti/eigenvalues.cpp
+  set_source_files_properties(lti/frequency_response.cpp lti/singular_values.cpp lti/eigenvalues.cpp
                               PROPERTIES COMPILE_DEFINITIONS VMC_HAVE_LAPACKE)
   target_link_libraries(vmc_analysis PUBLIC ${VMC_LAPACKE_LIBRARY} ${VMC_OPENBLAS_LIBRARY})
 endif()

@@ -4,7 +4,7 @@
 //
 // Counters: `target` (the bound, in the counter named beside it), `meets_target` (1/0),
 // `peer_*` the Octave figure and `ratio_vs_peer` = peer time / vmc time (> 1: vmc is faster).
-// OpenBLAS (behind LAPACK's zgesdd) is held to one thread, so every row is one core.
+// OpenBLAS (behind LAPACK's dlasq1, zgesdd and zgemm) is held to one thread, so every row is one core.
 
 #include <cstdio>
 #include <ctime>
@@ -15,6 +15,10 @@
 #include <string>
 
 #include <benchmark/benchmark.h>
+
+#ifdef VMC_HAVE_LAPACKE
+#include <lapacke.h>
+#endif
 
 #include "lti/frequency_response.hpp"
 #include "analysis/realisability/closed_loop.hpp"
@@ -246,6 +250,35 @@ void SingularValuesOnly12x12(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * grid().size());
 }
 BENCHMARK(SingularValuesOnly12x12)->Unit(benchmark::kMillisecond);
+
+#ifdef VMC_HAVE_LAPACKE
+// What singularValues used until 2026-12-22: LAPACK's zgesdd without vectors (zgebrd, then dqds),
+// through LAPACKE's _work entry with a workspace sized once. The same two algorithms as ours.
+void SingularValuesOnly12x12LapackZgesdd(benchmark::State& state) {
+  singleThreadedBlas();
+  const std::vector<Eigen::MatrixXcd> responses = mimoResponses();
+  Eigen::MatrixXcd work;
+  Eigen::VectorXd values(12);
+  std::vector<Complex> cwork(1);
+  std::vector<double> rwork(7 * 12 + 16);
+  std::vector<lapack_int> iwork(8 * 12);
+  const auto call = [&](const Eigen::MatrixXcd& r, lapack_int lwork) {
+    work = r;
+    return LAPACKE_zgesdd_work(LAPACK_COL_MAJOR, 'N', 12, 12, reinterpret_cast<lapack_complex_double*>(work.data()), 12,
+                               values.data(), nullptr, 1, nullptr, 1, reinterpret_cast<lapack_complex_double*>(cwork.data()),
+                               lwork, rwork.data(), iwork.data());
+  };
+  call(responses.front(), -1);  // workspace query
+  cwork.assign(static_cast<size_t>(cwork[0].real()), Complex(0.0));
+  const double us = timedLoop(state, [&] {
+    for (const auto& r : responses) benchmark::DoNotOptimize(call(r, static_cast<lapack_int>(cwork.size())));
+  });
+  if ((values - singularValues(responses.back())).norm() > 1e-12 * values(0)) state.SkipWithError("zgesdd disagrees");
+  report(state, us, 0.0, nullptr, 0.0);
+  state.SetItemsProcessed(state.iterations() * grid().size());
+}
+BENCHMARK(SingularValuesOnly12x12LapackZgesdd)->Unit(benchmark::kMillisecond);
+#endif
 
 void SingularValuesOnly12x12EigenJacobi(benchmark::State& state) {
   const std::vector<Eigen::MatrixXcd> responses = mimoResponses();

@@ -14,7 +14,6 @@
 
 #ifdef VMC_HAVE_LAPACKE
 #include <cblas.h>
-#include <lapacke.h>
 #endif
 
 namespace vmc {
@@ -202,40 +201,6 @@ std::vector<Complex> frequencyResponse(const TransferFunction& tf, const std::ve
   return out;
 }
 
-Eigen::VectorXd singularValues(const Eigen::Ref<const Eigen::MatrixXcd>& m) {
-  if (m.size() == 1) return Eigen::VectorXd::Constant(1, std::abs(m(0, 0)));
-#ifdef VMC_HAVE_LAPACKE
-  // zgesdd without vectors (divide and conquer; values by the dqds algorithm): full relative
-  // accuracy like the Jacobi SVD, measured several times faster (README, "Performance").
-  // Through LAPACKE's _work entry with this thread's workspace, sized once per matrix shape: the
-  // plain LAPACKE_zgesdd queries and allocates its workspace at every call.
-  thread_local Eigen::MatrixXcd work;  // overwritten by LAPACK
-  thread_local std::vector<Complex> cwork;
-  thread_local std::vector<double> rwork;
-  thread_local std::vector<lapack_int> iwork;
-  thread_local Eigen::Index shape_rows = -1, shape_cols = -1;
-  work = m;
-  const lapack_int rows = static_cast<lapack_int>(m.rows()), cols = static_cast<lapack_int>(m.cols());
-  const lapack_int small = std::min(rows, cols);
-  Eigen::VectorXd values(small);
-  const auto call = [&](lapack_int lwork) {
-    return LAPACKE_zgesdd_work(LAPACK_COL_MAJOR, 'N', rows, cols, reinterpret_cast<lapack_complex_double*>(work.data()),
-                               static_cast<lapack_int>(work.outerStride()), values.data(), nullptr, 1, nullptr, 1,
-                               reinterpret_cast<lapack_complex_double*>(cwork.data()), lwork, rwork.data(), iwork.data());
-  };
-  if (shape_rows != m.rows() || shape_cols != m.cols()) {
-    rwork.assign(7 * static_cast<size_t>(small) + 16, 0.0);  // JOBZ = 'N' needs 7 min(m, n) at most
-    iwork.assign(8 * static_cast<size_t>(small), 0);
-    cwork.assign(1, Complex(0.0));
-    call(-1);  // workspace query
-    cwork.assign(static_cast<size_t>(std::max(1.0, cwork[0].real())), Complex(0.0));
-    shape_rows = m.rows(), shape_cols = m.cols();
-  }
-  if (call(static_cast<lapack_int>(cwork.size())) == 0) return values;  // else (no convergence, never seen) Jacobi
-#endif
-  return Eigen::JacobiSVD<Eigen::MatrixXcd>(m).singularValues();
-}
-
 Eigen::MatrixXd sigma(const StateSpace& sys, const std::vector<double>& w) {
   const Eigen::Index p = sys.C.rows(), m = sys.B.cols();
   const Eigen::MatrixXcd stacked = frequencyResponseStacked(sys, w);
@@ -243,20 +208,6 @@ Eigen::MatrixXd sigma(const StateSpace& sys, const std::vector<double>& w) {
   for (Eigen::Index k = 0; k < stacked.cols(); ++k)
     out.col(k) = singularValues(Eigen::Map<const Eigen::MatrixXcd>(stacked.col(k).data(), p, m));
   return out;
-}
-
-double maxSingularValue(const Eigen::MatrixXcd& m) {
-  if (m.size() == 1) return std::abs(m(0, 0));
-  // sqrt(lambda_max(M^H M)): the largest singular value keeps full relative accuracy this way
-  // (only small ones lose it), and a Hermitian eigensolver is ~10x cheaper than a Jacobi SVD.
-  const Eigen::MatrixXcd gram = m.rows() >= m.cols() ? Eigen::MatrixXcd(m.adjoint() * m) : Eigen::MatrixXcd(m * m.adjoint());
-  const double top = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd>(gram, Eigen::EigenvaluesOnly).eigenvalues().maxCoeff();
-  return std::sqrt(std::max(top, 0.0));
-}
-
-double minSingularValue(const Eigen::MatrixXcd& m) {
-  const Eigen::VectorXd sv = singularValues(m);
-  return sv(sv.size() - 1);
 }
 
 Bode bode(const std::vector<double>& w, const std::vector<Complex>& response) {

@@ -1,5 +1,5 @@
 #pragma once
-// Frequency responses on grids, and singular values.
+// Frequency responses on grids, and their singular values (lti/singular_values.hpp).
 //
 // A state-space response C (jw I - A)^-1 B + D is evaluated through the Hessenberg form
 // A = Q H Q^T, computed once: each frequency then costs one O(n^2) Hessenberg solve per input
@@ -10,6 +10,7 @@
 
 #include <Eigen/Dense>
 
+#include "lti/singular_values.hpp"
 #include "lti/state_space.hpp"
 #include "lti/transfer_function.hpp"
 
@@ -45,14 +46,9 @@ Eigen::MatrixXcd frequencyResponseStacked(const StateSpace& sys, const std::vect
 std::vector<Eigen::MatrixXcd> frequencyResponse(const StateSpace& sys, const std::vector<double>& w_rad_s);
 std::vector<Complex> frequencyResponse(const TransferFunction& tf, const std::vector<double>& w_rad_s);
 
-/// Singular values, largest first.
-Eigen::VectorXd singularValues(const Eigen::Ref<const Eigen::MatrixXcd>& m);
 /// All singular values of the response at every grid frequency, largest first (python-control's
 /// and Octave's `sigma`): column k for w_k.
 Eigen::MatrixXd sigma(const StateSpace& sys, const std::vector<double>& w_rad_s);
-/// Via the Hermitian eigenvalues of M^H M: accurate for the largest value, ~10x faster than an SVD.
-double maxSingularValue(const Eigen::MatrixXcd& m);
-double minSingularValue(const Eigen::MatrixXcd& m);
 
 /// Magnitude in dB and phase in degrees, phase unwrapped along the grid.
 struct Bode {

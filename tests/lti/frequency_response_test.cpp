@@ -282,6 +282,29 @@ TEST(FrequencyResponse, SingularValuesMatchTheJacobiSvdRelativelyEvenWhenGraded)
   EXPECT_LT(relative(singularValues(graded.adjoint()), want), 1e-13);
 }
 
+// The reduction scales by a power of 2 before its sums of squares: matrices near the ends of the
+// double range keep their values (relative to the same matrix at unit scale), zero ones give zeros,
+// and a non-finite entry is handed to the Jacobi SVD instead of dqds.
+TEST(FrequencyResponse, SingularValuesAtTheEndsOfTheDoubleRange) {
+  std::mt19937 rng(11);
+  std::normal_distribution<double> normal;
+  MatrixXcd m(5, 4);
+  for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = Complex(normal(rng), normal(rng));
+  const Eigen::VectorXd unit = singularValues(m);
+  // The last scale puts the largest value at 3e307 (the double range ends at 1.8e308).
+  for (const double scale : {1e300, 1e-300, 1e-310, std::ldexp(1.0, 1019)}) {
+    const Eigen::VectorXd got = singularValues(MatrixXcd(m * scale));
+    ASSERT_TRUE(got.allFinite()) << scale;
+    const double tolerance = scale < 1e-300 ? 1e-8 : 1e-13;  // 1e-310 is subnormal: fewer digits in the input
+    EXPECT_LT(((got / scale - unit).array() / unit.array()).abs().maxCoeff(), tolerance) << scale;
+  }
+  EXPECT_EQ(singularValues(MatrixXcd::Zero(4, 3)), Eigen::VectorXd::Zero(3));
+  MatrixXcd zero_column = m;
+  zero_column.col(2).setZero();
+  EXPECT_LT(singularValues(zero_column)(3), 1e-15 * unit(0));
+  EXPECT_NEAR(singularValues(zero_column)(0), Eigen::JacobiSVD<MatrixXcd>(zero_column).singularValues()(0), 1e-13 * unit(0));
+}
+
 TEST(FrequencyResponse, SingularValuesOfRectangularAndSingularMatrices) {
   std::mt19937 rng(9);
   // 3x2 with singular values 5 and 0.5.
