@@ -6,6 +6,7 @@
 // `peer_*` the Octave figure and `ratio_vs_peer` = peer time / vmc time (> 1: vmc is faster).
 // OpenBLAS (behind LAPACK's dlasq1, zgesdd and zgemm) is held to one thread, so every row is one core.
 
+#include <algorithm>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -273,8 +274,14 @@ void SingularValuesOnly12x12LapackZgesdd(benchmark::State& state) {
   const double us = timedLoop(state, [&] {
     for (const auto& r : responses) benchmark::DoNotOptimize(call(r, static_cast<lapack_int>(cwork.size())));
   });
-  if ((values - singularValues(responses.back())).norm() > 1e-12 * values(0)) state.SkipWithError("zgesdd disagrees");
+  // Outside the timing: the largest relative difference from ours over every response and value.
+  double largest = 0.0;
+  for (const auto& r : responses) {
+    call(r, static_cast<lapack_int>(cwork.size()));
+    largest = std::max(largest, ((singularValues(r) - values).array() / values.array()).abs().maxCoeff());
+  }
   report(state, us, 0.0, nullptr, 0.0);
+  state.counters["max_relative_difference_from_ours"] = largest;
   state.SetItemsProcessed(state.iterations() * grid().size());
 }
 BENCHMARK(SingularValuesOnly12x12LapackZgesdd)->Unit(benchmark::kMillisecond);

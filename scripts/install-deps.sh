@@ -16,7 +16,7 @@ packages=(
   libsundials-dev               # CVODE and ARKODE: the simulations' integrators
   libmujoco-dev                 # rigid-body dynamics behind the simulations (MJCF models)
   chromium                      # vmc report --pdf, and the test that opens the HTML report headless
-  liblapacke-dev libopenblas-dev  # zgesdd for singular values, faster than Eigen's JacobiSVD (README)
+  liblapacke-dev libopenblas-dev  # dqds for singular values, zgemm, dggevx: faster than Eigen (README)
   libboost-dev                  # Boost.Multiprecision: 50-digit references in the analysis tests
   jq                            # scripts/bench-table.sh reads the benchmarks' JSON
   libgoogle-perftools-dev       # tcmalloc for the vmc program: 11 % less CPU per analysis point (README)
