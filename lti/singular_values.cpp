@@ -22,7 +22,9 @@ namespace {
 double makeReflector(double* re, double* im, int len, double& c) {
   double norm2 = 0.0;
   for (int k = 0; k < len; ++k) norm2 += re[k] * re[k] + im[k] * im[k];
-  const double norm = std::sqrt(norm2);  // the caller scaled the matrix: no overflow, no underflow to 0
+  // Entries are at most sqrt(2) in modulus (the caller's scaling): the squares cannot overflow, and those
+  // that underflow are below 1e-154 of the largest entry, inside the reduction's backward error.
+  const double norm = std::sqrt(norm2);
   if (norm == 0.0) {
     c = 0.0;
     return 0.0;

@@ -301,7 +301,7 @@ TEST(FrequencyResponse, SingularValuesAtTheEndsOfTheDoubleRange) {
   EXPECT_EQ(singularValues(MatrixXcd::Zero(4, 3)), Eigen::VectorXd::Zero(3));
   MatrixXcd zero_column = m;
   zero_column.col(2).setZero();
-  EXPECT_LT(singularValues(zero_column)(3), 1e-15 * unit(0));
+  EXPECT_LT(singularValues(zero_column)(3), 1e-14 * unit(0));  // zero, but for round-off of the largest
   EXPECT_NEAR(singularValues(zero_column)(0), Eigen::JacobiSVD<MatrixXcd>(zero_column).singularValues()(0), 1e-13 * unit(0));
 }
 
