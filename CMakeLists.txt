@@ -81,7 +81,7 @@ add_library(vmc_analysis
 target_include_directories(vmc_analysis PUBLIC ${VMC_INCLUDE_ROOT})
 target_link_libraries(vmc_analysis PUBLIC Eigen3::Eigen)
 # LAPACK (through LAPACKE, OpenBLAS underneath): dqds (dlasq1) for all singular values after our
-# own bidiagonal reduction, measured 10x faster than Eigen's JacobiSVD and 1.5x faster than zgesdd
+# own bidiagonal reduction, measured 8x faster than Eigen's JacobiSVD and 1.2-1.5x faster than zgesdd
 # on 12x12 complex matrices; zgemm for the modal frequency response; and dggevx for the zeros of the
 # passivity Hamiltonian pencil, where Eigen's real QZ does not converge (README, "Performance").
 # Optional: without it the build uses Eigen.
