@@ -8,7 +8,7 @@
 // diagonal scalings on either side make it real). dqds (Fernando & Parlett 1994, LAPACK dlasq1)
 // then gives every value of the bidiagonal to high relative accuracy. zgesdd without vectors does
 // the same two steps; written out here on split real/imaginary arrays the 12x12 reduction
-// vectorises: 10^4 such matrices took 108-160 ms against zgesdd's 152-185 ms in the same processes
+// vectorises: 10^4 such matrices took 108-177 ms against zgesdd's 147-185 ms in the same processes
 // (benchmark SingularValuesOnly12x12*; README, "Performance of the analysis").
 
 #include <Eigen/Dense>
