@@ -101,15 +101,15 @@ Workspace& workspace() {
 }
 
 /// Copies m (or its adjoint, if wide) into the split arrays, scaled by 2^-exponent so that the
-/// largest part is in [0.5, 1): the sums of squares can then neither overflow nor underflow to
-/// zero, and the power of 2 makes the scaling exact. Returns the exponent.
+/// largest part is in [0.5, 1): the sums of squares can then not overflow (see makeReflector for
+/// underflow), and the power of 2 makes the scaling exact. Returns the exponent.
 int loadScaled(const Eigen::Ref<const Eigen::MatrixXcd>& m, bool tall, int rows, Workspace& w) {
   double largest = 0.0;
   for (Eigen::Index j = 0; j < m.cols(); ++j)
     for (Eigen::Index i = 0; i < m.rows(); ++i)
       largest = std::max({largest, std::abs(m(i, j).real()), std::abs(m(i, j).imag())});
-  int exponent = 0;
-  if (largest > 0.0 && std::isfinite(largest)) std::frexp(largest, &exponent);
+  int exponent = 0;  // frexp gives 0 for a zero matrix; the caller passes finite ones only
+  std::frexp(largest, &exponent);
   for (Eigen::Index j = 0; j < m.cols(); ++j)
     for (Eigen::Index i = 0; i < m.rows(); ++i) {
       const size_t at = tall ? static_cast<size_t>(j * rows + i) : static_cast<size_t>(i * rows + j);
@@ -120,15 +120,15 @@ int loadScaled(const Eigen::Ref<const Eigen::MatrixXcd>& m, bool tall, int rows,
 }
 
 /// zgebd2's loop on the scaled split matrix (rows >= cols): column i's reflector from the left,
-/// then row i's (right of the diagonal) from the right.
-void reduceToBidiagonal(Workspace& w, int rows, int cols, double* diagonal, double* superdiagonal) {
+/// then row i's (right of the diagonal) from the right; the moduli into w.d and w.e.
+void reduceToBidiagonal(Workspace& w, int rows, int cols) {
   double* re = w.re.data();
   double* im = w.im.data();
   for (int i = 0; i < cols; ++i) {
     double* vr = re + i * rows + i;
     double* vi = im + i * rows + i;
     double c = 0.0;
-    diagonal[i] = makeReflector(vr, vi, rows - i, c);
+    w.d[i] = makeReflector(vr, vi, rows - i, c);
     reflectColumnsFromTheLeft(vr, vi, c, rows - i, vr + rows, vi + rows, cols - i - 1, rows);
     if (i + 1 == cols) return;
     const int width = cols - i - 1;
@@ -136,7 +136,7 @@ void reduceToBidiagonal(Workspace& w, int rows, int cols, double* diagonal, doub
       w.ur[j] = re[(i + 1 + j) * rows + i];
       w.ui[j] = -im[(i + 1 + j) * rows + i];
     }
-    superdiagonal[i] = makeReflector(w.ur.data(), w.ui.data(), width, c);
+    w.e[i] = makeReflector(w.ur.data(), w.ui.data(), width, c);
     const int below = (i + 1) * rows + i + 1;
     reflectFromTheRight(w.ur.data(), w.ui.data(), c, re + below, im + below, rows - i - 1, width, rows, w.tr.data(),
                         w.ti.data());
@@ -150,7 +150,7 @@ int scaledBidiagonalModuli(const Eigen::Ref<const Eigen::MatrixXcd>& m, Workspac
   const int rows = static_cast<int>(tall ? m.rows() : m.cols()), cols = static_cast<int>(tall ? m.cols() : m.rows());
   w.resize(rows, cols);
   const int exponent = loadScaled(m, tall, rows, w);
-  reduceToBidiagonal(w, rows, cols, w.d.data(), w.e.data());
+  reduceToBidiagonal(w, rows, cols);
   return exponent;
 }
 

@@ -283,8 +283,8 @@ TEST(FrequencyResponse, SingularValuesMatchTheJacobiSvdRelativelyEvenWhenGraded)
 }
 
 // The reduction scales by a power of 2 before its sums of squares: matrices near the ends of the
-// double range keep their values (relative to the same matrix at unit scale), zero ones give zeros,
-// and a non-finite entry is handed to the Jacobi SVD instead of dqds.
+// double range keep their values (relative to the same matrix at unit scale), and zero ones, or
+// ones with a zero column, give zeros.
 TEST(FrequencyResponse, SingularValuesAtTheEndsOfTheDoubleRange) {
   std::mt19937 rng(11);
   std::normal_distribution<double> normal;
