@@ -223,7 +223,7 @@ std::string tolText(double v) {
 const bool kRegistered = [] {
   std::vector<Config> configs = {mujocoAt(0.001), mujocoAt(0.0005), mujocoAt(0.00025)};
   const std::vector<std::pair<double, double>> tolerances = {{1e-6, 1e-8}, {3e-5, 3e-7}, {1e-4, 1e-6}, {1e-3, 1e-5}};
-  for (const char* integrator : {"cvode-bdf", "dirk-ark32", "dirk-esdirk43", "dirk-sdirk21"})
+  for (const char* integrator : {"cvode-bdf", "dirk-ark32", "dirk-esdirk43", "dirk-sdirk21", "rosw-ros34pw2"})
     for (const auto& [rtol, atol] : tolerances) configs.push_back(cvodeEngine(integrator, rtol, atol));
   // The explicit pairs are stability-limited by the friction's stiffness: one tolerance suffices.
   for (const char* integrator : {"erk-bs32", "erk-dp54"}) configs.push_back(cvodeEngine(integrator, 1e-4, 1e-6));
@@ -284,7 +284,8 @@ namespace {
 // Counters: wall time per simulated second of each engine, their ratio, and real-time factors, by
 // wall time and by this thread's CPU time (`*_cpu_*`).
 // Run: build/benchmarks/vmc_benchmarks --benchmark_filter=TrotOmni
-void BM_TrotOmniCvodeAgainstMujoco(benchmark::State& state) {
+/// integrator, rtol, atol: the cvode engine's configuration ("", 0, 0: the scenario's default).
+void BM_TrotOmniCvodeAgainstMujoco(benchmark::State& state, const char* integrator, double rtol, double atol) {
   const double t_end_s = 10.0;
   double wall[2] = {0.0, 0.0}, cpu[2] = {0.0, 0.0}, steps[2] = {0.0, 0.0};
   const vmc::SimulationEngine engines[2] = {vmc::SimulationEngine::kCvode, vmc::SimulationEngine::kMujoco};
@@ -294,6 +295,11 @@ void BM_TrotOmniCvodeAgainstMujoco(benchmark::State& state) {
       o.t_end_s = t_end_s;
       o.engine = engines[e];
       o.overrides = {{"segment_duration", 2.5}, {"settle", 1.0}};
+      if (e == 0) {
+        o.integrator = integrator;
+        o.relative_tolerance = rtol;
+        o.absolute_tolerance = atol;
+      }
       const double cpu_start = threadCpuSeconds();
       const vmc::ScenarioRun run = vmc::runScenario(vmc::findScenario("trot-omni"), o);
       cpu[e] += threadCpuSeconds() - cpu_start;
@@ -316,6 +322,7 @@ void BM_TrotOmniCvodeAgainstMujoco(benchmark::State& state) {
   state.counters["cvode_over_mujoco_cpu"] = cpu[0] / cpu[1];
 }
 
-BENCHMARK(BM_TrotOmniCvodeAgainstMujoco)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_TrotOmniCvodeAgainstMujoco, default, "", 0.0, 0.0)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_TrotOmniCvodeAgainstMujoco, rosw_rtol_1e_4, "rosw-ros34pw2", 1e-4, 1e-6)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace

@@ -37,7 +37,7 @@ echo "bench-table: analysis rows (medians of 3; Octave peer if installed)" >&2
   --benchmark_filter='^(AnalysisChapterEightPoint|FrequencyResponseSisoClosedLoopActual|FrequencyResponseMimo12x12/24|Sigma12x12FullPipeline)$' \
   --benchmark_out="$out/analysis.json" --benchmark_out_format=json > "$out/analysis.txt"
 echo "bench-table: simulation rows (work-precision, the trot's first 10 s)" >&2
-"$bench" --benchmark_filter='^(WorkPrecision/(stupid-walking|trot-omni)/(mujoco-euler/dt=0.001|dirk-esdirk43/rtol=(1e-06|3e-05|0.0001|0.001),atol=[^,/]*|dirk-esdirk43/rtol=1e-06,atol=1e-08,newton=fresh|cvode-bdf/rtol=0.0001,atol=[^,/]*)|WorkPrecision/trot-omni/dirk-ark32/rtol=(0.0001|0.001),atol=[^,/]*|BM_TrotOmniCvodeAgainstMujoco)(/iterations:1)?$' \
+"$bench" --benchmark_filter='^(WorkPrecision/(stupid-walking|trot-omni)/(mujoco-euler/dt=0.001|dirk-esdirk43/rtol=(1e-06|3e-05|0.0001|0.001),atol=[^,/]*|dirk-esdirk43/rtol=1e-06,atol=1e-08,newton=fresh|cvode-bdf/rtol=0.0001,atol=[^,/]*)|WorkPrecision/trot-omni/dirk-ark32/rtol=(0.0001|0.001),atol=[^,/]*|WorkPrecision/(stupid-walking|trot-omni)/rosw-ros34pw2/rtol=(3e-05|0.0001|0.001),atol=[^,/]*|BM_TrotOmniCvodeAgainstMujoco/.*)(/iterations:1)?$' \
   --benchmark_out="$out/simulation.json" --benchmark_out_format=json > "$out/simulation.txt"
 
 # --- Sweeps: one rank, two ranks; wall of the whole command, CPU of each rank.
@@ -89,16 +89,19 @@ read -r sw_name sw_ms sw_ratio sw_rt < <(jq -r "[.benchmarks[] | select((.name |
   | sort_by(.ratio_vs_mujoco) | .[0] | \"\(.name | sub(\"$wp/\"; \"\") | sub(\"/iterations:1\"; \"\")) \(.cpu_per_sim_s * 1000) \(.ratio_vs_mujoco) \(.faster_than_real_time)\"" "$out/simulation.json")
 row "Stupid Walking, CPU ms per simulated s at ≤ 1e-4 m ($sw_name) / MuJoCo mj_step 1 ms" "$(fmt "$sw_ms")" "$(fmt "$mj_ms")" "$(fmt "$sw_ratio")" "≤ 5" "$(met "$sw_ratio" '<=' 5)"
 row "same, × real time (one core)" "$(fmt "$sw_rt")" "" "" "≥ 30" "$(met "$sw_rt" '>=' 30)"
-for cfg in "dirk-esdirk43/rtol=1e-06,atol=1e-08" "cvode-bdf/rtol=0.0001,atol=1e-06"; do
+for cfg in "dirk-esdirk43/rtol=1e-06,atol=1e-08" "dirk-esdirk43/rtol=0.0001,atol=1e-06" "cvode-bdf/rtol=0.0001,atol=1e-06"; do
   n="$wp/$cfg/iterations:1"
   row "Stupid Walking, $cfg, error $(fmt "$(js simulation "$n" error_m)") m" "$(fmt "$(js simulation "$n" 'cpu_per_sim_s * 1000')")" "$(fmt "$mj_ms")" "$(fmt "$(js simulation "$n" ratio_vs_mujoco)")" "" ""
 done
-trot=BM_TrotOmniCvodeAgainstMujoco/iterations:1
-trot_rt=$(js simulation "$trot" cvode_cpu_real_time_factor)
-row "trot-omni (18 DOF), × real time (CPU), default engine, first 10 s; peer: MuJoCo 1 ms" "$(fmt "$trot_rt")" "$(fmt "$(js simulation "$trot" mujoco_cpu_real_time_factor)")" "$(fmt "$(js simulation "$trot" cvode_over_mujoco_cpu)") × MuJoCo" "≥ 10" "$(met "$trot_rt" '>=' 10)"
+# The trot's 10 s with the default integrator, then with the Rosenbrock-W method at rtol 1e-4.
+for trot_cfg in "default|default engine (dirk-esdirk43, rtol 1e-6)" "rosw_rtol_1e_4|rosw-ros34pw2, rtol 1e-4"; do
+  trot="BM_TrotOmniCvodeAgainstMujoco/${trot_cfg%%|*}/iterations:1"
+  trot_rt=$(js simulation "$trot" cvode_cpu_real_time_factor)
+  row "trot-omni (18 DOF), × real time (CPU), ${trot_cfg#*|}, first 10 s; peer: MuJoCo 1 ms" "$(fmt "$trot_rt")" "$(fmt "$(js simulation "$trot" mujoco_cpu_real_time_factor)")" "$(fmt "$(js simulation "$trot" cvode_over_mujoco_cpu)") × MuJoCo" "≥ 10" "$(met "$trot_rt" '>=' 10)"
+done
 # The default, its variants, then the three-stage dirk-ark32 (the cheapest on the trot's first
 # second with ideal actuators; scripts/trot-accuracy.sh for 10 s and other actuators).
-for cfg in "dirk-esdirk43/rtol=1e-06,atol=1e-08" "dirk-esdirk43/rtol=1e-06,atol=1e-08,newton=fresh" "dirk-esdirk43/rtol=0.0001,atol=1e-06" "dirk-esdirk43/rtol=0.001,atol=1e-05" "dirk-ark32/rtol=0.0001,atol=1e-06" "dirk-ark32/rtol=0.001,atol=1e-05"; do
+for cfg in "dirk-esdirk43/rtol=1e-06,atol=1e-08" "dirk-esdirk43/rtol=1e-06,atol=1e-08,newton=fresh" "dirk-esdirk43/rtol=0.0001,atol=1e-06" "dirk-esdirk43/rtol=0.001,atol=1e-05" "dirk-ark32/rtol=0.0001,atol=1e-06" "dirk-ark32/rtol=0.001,atol=1e-05" "rosw-ros34pw2/rtol=0.0001,atol=1e-06"; do
   n="WorkPrecision/trot-omni/$cfg/iterations:1"
   row "trot-omni, first 1 s, $cfg, error $(fmt "$(js simulation "$n" error_m)") m, × real time" "$(fmt "$(js simulation "$n" faster_than_real_time)")" "" "$(fmt "$(js simulation "$n" ratio_vs_mujoco)") × MuJoCo" "≥ 10" "$(met "$(js simulation "$n" faster_than_real_time)" '>=' 10)"
 done

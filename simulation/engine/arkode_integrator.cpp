@@ -118,7 +118,7 @@ int ArkodeRk::linearSystem(realtype t, N_Vector y, N_Vector fy, SUNMatrix, SUNMa
   *jacobian_current = !jacobian_ok;
   if (!jacobian_ok) {
     self->errorWeights(self->weights_.get());
-    if (self->jacobian_.update(t, y, fy, self->weights_.get(), self->rhs_) != 0) return -1;
+    if (self->jacobian_.update(t, view(y), view(fy), view(self->weights_.get()), self->rhs_) != 0) return -1;
   }
   sundials::setNewtonMatrix(self->solver_, self->jacobian_.matrix(), self->jacobian_.version(), gamma);
   return 0;

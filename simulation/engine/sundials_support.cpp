@@ -150,45 +150,6 @@ void check(int flag, const char* what) {
   if (flag < 0) throw std::runtime_error(std::string("SUNDIALS setup failed in ") + what + " (flag " + std::to_string(flag) + ")");
 }
 
-int JacobianCache::fill(double t, N_Vector y, N_Vector fy, N_Vector error_weights, SUNMatrix jac, const Integrator::Rhs& rhs) {
-  if (update(t, y, fy, error_weights, rhs) != 0) return -1;
-  for (int j = 0; j < n_; ++j) Eigen::Map<Eigen::VectorXd>(SUNDenseMatrix_Column(jac, j), n_) = cached_.col(j);
-  return 0;
-}
-
-int JacobianCache::update(double t, N_Vector y, N_Vector fy, N_Vector error_weights, const Integrator::Rhs& rhs) {
-  const bool reuse = fresh_restart_ && cached_mode_ == mode_ && t - cached_time_ < max_age_s_ && cached_.size() > 0;
-  fresh_restart_ = false;
-  if (reuse) {
-    ++reuses_;
-    return 0;
-  }
-  cached_.resize(n_, n_);
-  if (evaluate(t, y, fy, error_weights, rhs) != 0 || !cached_.allFinite()) {
-    cached_.resize(0, 0);  // never reused
-    return -1;
-  }
-  ++evals_;
-  cached_time_ = t;
-  cached_mode_ = mode_;
-  return 0;
-}
-
-int JacobianCache::evaluate(double t, N_Vector y, N_Vector fy, N_Vector error_weights, const Integrator::Rhs& rhs) {
-  if (jacobian_) return jacobian_(t, view(y), cached_);
-  const Eigen::Map<Eigen::VectorXd> yy = view(y), f0 = view(fy), w = view(error_weights);
-  const double srur = std::sqrt(std::numeric_limits<double>::epsilon());
-  yp_ = yy;
-  for (int j = 0; j < n_; ++j) {
-    const double inc = srur * std::max(std::abs(yy(j)), 1.0 / w(j));
-    yp_(j) = yy(j) + inc;
-    if (rhs(t, yp_, fp_) != 0) return -1;
-    cached_.col(j) = (fp_ - f0) / inc;
-    yp_(j) = yy(j);
-  }
-  return 0;
-}
-
 int SundialsIntegrator::rhsCallback(double t, N_Vector y, N_Vector ydot, void* self_ptr) {
   auto* self = static_cast<SundialsIntegrator*>(self_ptr);
   Eigen::Map<Eigen::VectorXd> out = view(ydot);
@@ -211,7 +172,10 @@ int SundialsIntegrator::jacobianCallback(double t, N_Vector y, N_Vector fy, SUNM
                                          N_Vector) {
   auto* self = static_cast<SundialsIntegrator*>(self_ptr);
   self->errorWeights(self->weights_.get());
-  return self->jacobian_.fill(t, y, fy, self->weights_.get(), jac, self->rhs_);
+  if (self->jacobian_.update(t, view(y), view(fy), view(self->weights_.get()), self->rhs_) != 0) return -1;
+  for (int j = 0; j < self->n_; ++j)
+    Eigen::Map<Eigen::VectorXd>(SUNDenseMatrix_Column(jac, j), self->n_) = self->jacobian_.matrix().col(j);
+  return 0;
 }
 
 void SundialsIntegrator::errorCallback(int, const char* module, const char* function, char* msg, void* self_ptr) {

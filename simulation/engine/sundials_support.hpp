@@ -1,8 +1,7 @@
 #pragma once
 // SUNDIALS plumbing shared by the CVODE and ARKODE integrators: the context, views of N_Vectors
-// as Eigen maps (no copies), flag checks, and the cached difference-quotient Jacobian.
+// as Eigen maps (no copies), flag checks, and the callbacks.
 
-#include <limits>
 #include <string>
 
 #include <Eigen/Dense>
@@ -12,6 +11,7 @@
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include "simulation/engine/integrator.hpp"
+#include "simulation/engine/jacobian_cache.hpp"
 
 namespace vmc::sundials {
 
@@ -72,52 +72,6 @@ long factorizations(SUNLinearSolver s);
 
 /// Throws std::runtime_error naming the SUNDIALS call for a negative flag (a setup error).
 void check(int flag, const char* what);
-
-/// A forward-difference Jacobian of the right-hand side, as CVODE's and ARKODE's own dense DQ
-/// (column j perturbed by sqrt(u) max(|y_j|, 1/w_j), w the error weights), cached so that the
-/// first request after a restart can be answered without n evaluations.
-///
-/// Why: a sampled controller restarts the integrator every tick; the dynamics barely change over a
-/// tick, so the first request after a restart is answered from a cache younger than max_age_s
-/// computed in the same discrete mode (contact set, controller state). Any other request (a
-/// convergence failure, the library's own refresh schedule) gets a freshly computed one.
-class JacobianCache {
- public:
-  /// jacobian: the right-hand side's own (Integrator::Jacobian); empty: difference quotients.
-  JacobianCache(int n, double max_age_s, Integrator::Jacobian jacobian)
-      : n_(n), max_age_s_(max_age_s), jacobian_(std::move(jacobian)), yp_(n), fp_(n) {}
-  /// The integrator restarted in `mode`: the next request may reuse the cache.
-  void restarted(long mode) {
-    mode_ = mode;
-    fresh_restart_ = true;
-  }
-  /// Writes the Jacobian into `jac` (dense n x n). Returns 0, or -1 when it is not finite or the
-  /// right-hand side failed on a perturbed state.
-  int fill(double t, N_Vector y, N_Vector fy, N_Vector error_weights, SUNMatrix jac, const Integrator::Rhs& rhs);
-  /// As fill(), leaving the Jacobian in matrix() (no copy).
-  int update(double t, N_Vector y, N_Vector fy, N_Vector error_weights, const Integrator::Rhs& rhs);
-  /// The Jacobian of the last fill() or update().
-  const Eigen::MatrixXd& matrix() const { return cached_; }
-  /// Changes whenever matrix() does (each evaluation; a reuse keeps it).
-  long version() const { return evals_; }
-  long evaluations() const { return evals_; }
-  /// Evaluations by difference quotients (n right-hand sides each).
-  long differenceQuotientEvaluations() const { return jacobian_ ? 0 : evals_; }
-  long reuses() const { return reuses_; }
-
- private:
-  /// A fresh Jacobian into cached_ (sized n x n): 0, or the failure of a right-hand side.
-  int evaluate(double t, N_Vector y, N_Vector fy, N_Vector error_weights, const Integrator::Rhs& rhs);
-
-  int n_;
-  double max_age_s_;
-  Integrator::Jacobian jacobian_;
-  Eigen::VectorXd yp_, fp_;
-  Eigen::MatrixXd cached_;
-  double cached_time_ = -std::numeric_limits<double>::infinity();
-  long cached_mode_ = -1, mode_ = 0, evals_ = 0, reuses_ = 0;
-  bool fresh_restart_ = false;
-};
 
 /// What the CVODE and ARKODE integrators share: the user's functions and options, the state, the
 /// callbacks SUNDIALS calls (user data = this object) and the failure text.

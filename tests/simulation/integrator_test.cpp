@@ -354,14 +354,14 @@ TEST(Simulator, AGroundStepTallerThanTheRobotIsRejected) {
 }
 
 TEST(Simulator, ScenariosDoNotDependOnTheIntegrator) {
-  // Knee bends on every family: CVODE's BDF, an ESDIRK, an SDIRK (the sampled default is in
-  // the scenario tests). Same pass, same metrics to a fraction of their criteria's margins.
+  // Knee bends on every family: CVODE's BDF, an ESDIRK, an SDIRK, the Rosenbrock-W method (the
+  // sampled default is in the scenario tests). Same pass, same metrics to a fraction of their criteria's margins.
   const Scenario& scenario = findScenario("knee-bends");
   ScenarioRunOptions o;
   o.t_end_s = 4.0;
   const ScenarioRun reference = runScenario(scenario, o);
   ASSERT_TRUE(reference.pass) << test::describe(reference);
-  for (const std::string method : {"cvode-bdf", "dirk-esdirk43", "dirk-sdirk21"}) {
+  for (const std::string method : {"cvode-bdf", "dirk-esdirk43", "dirk-sdirk21", "rosw-ros34pw2"}) {
     o.integrator = method;
     const ScenarioRun run = runScenario(scenario, o);
     EXPECT_EQ(run.sim.integrator, method);
