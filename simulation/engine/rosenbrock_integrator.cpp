@@ -286,7 +286,7 @@ Integrator::Result RosenbrockW::advance(double t_out, bool, long max_steps) {
     }
     double h = h_next_ > 0.0 ? h_next_ : initialStep(t_out);
     if (options_.max_step_s > 0.0) h = std::min(h, options_.max_step_s);
-    const bool last = t_ + h >= t_out * (1.0 - 1e-12) - 1e-300 || t_out - t_ - h < 1e-3 * h;
+    const bool last = t_out - t_ - h < 1e-3 * h;  // no sliver of a step left before t_out
     if (last) h = t_out - t_;
     double err = 0.0;
     const Step outcome = attempt(h, &err);
@@ -320,8 +320,8 @@ Integrator::Result RosenbrockW::advance(double t_out, bool, long max_steps) {
     // own state. A lagged W keeps the order but not the accuracy of the stiff components (the
     // friction's slope changes by orders of magnitude across stick and slip), and an accepted
     // step never refreshes it otherwise. Measured (work-precision benchmark, Stupid Walking at rtol
-    // 1e-4): 1 312 steps per simulated second this way; 10 913 with W refreshed only after
-    // rejections, 15 638 with W at most 2 ms old instead.
+    // 1e-4): 1 312 steps per simulated second this way, 10 913 with W refreshed only after
+    // rejections.
     if (!last) need_jacobian_ = true;
     t_ = last ? t_out : t_ + h;
     y_.swap(y_new_);
