@@ -45,7 +45,8 @@ run reference dirk-esdirk43 1e-9 1e-11
 echo "| integrator | rtol | atol | distance from the reference over 10 s (m) | CPU s |"
 echo "|---|---|---|---|---|"
 for cfg in "dirk-esdirk43 1e-6 1e-6" "dirk-esdirk43 3e-5 1e-6" "dirk-esdirk43 1e-4 1e-6" \
-           "dirk-ark32 1e-5 1e-6" "dirk-ark32 3e-5 1e-6" "dirk-ark32 1e-4 1e-6" "dirk-ark32 1e-3 1e-5"; do
+           "dirk-ark32 1e-5 1e-6" "dirk-ark32 3e-5 1e-6" "dirk-ark32 1e-4 1e-6" "dirk-ark32 1e-3 1e-5" \
+           "rosw-ros34pw2 3e-5 1e-6" "rosw-ros34pw2 1e-4 1e-6" "rosw-ros34pw2 1e-3 1e-5"; do
   read -r integrator rtol atol <<< "$cfg"
   name="$integrator-$rtol-$atol"
   cpu=$(run "$name" "$integrator" "$rtol" "$atol")
