@@ -126,7 +126,6 @@ class RosenbrockW : public Integrator {
   long factored_version_ = -1;
   bool started_ = false, f0_current_ = false, need_jacobian_ = true, jacobian_fresh_ = false;
   IntegratorStats stats_;
-  long factorizations_ = 0;
 };
 
 bool RosenbrockW::evaluate(double t, const Eigen::VectorXd& y, Eigen::VectorXd& ydot) {
@@ -173,7 +172,6 @@ bool RosenbrockW::factor(double h) {
   matrix_ = -(h * table_.gamma) * jacobian_.matrix();
   matrix_.diagonal().array() += 1.0;
   lu_.compute(matrix_);
-  ++factorizations_;
   factored_version_ = jacobian_.version();
   factored_h_ = h;
   const Eigen::MatrixXd& lu = lu_.matrixLU();
