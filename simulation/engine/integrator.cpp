@@ -33,7 +33,7 @@ const std::vector<MethodEntry>& methods() {
       {{"dirk-esdirk32", "ARKODE implicit ESDIRK 3(2) 4L[2]SA of Kennedy-Carpenter 2016, 4 stages", true}, Family::kArkode, ARKODE_ESDIRK324L2SA_4_2_3},
       {{"dirk-esdirk32i", "ARKODE implicit ESDIRK 3(2) I5L[2]SA of Kennedy-Carpenter 2016, 5 stages", true}, Family::kArkode, ARKODE_ESDIRK32I5L2SA_5_2_3},
       {{"dirk-esdirk43", "ARKODE implicit ESDIRK 4(3) 6L[2]SA of Kennedy-Carpenter 2016, 6 stages", true}, Family::kArkode, ARKODE_ESDIRK436L2SA_6_3_4},
-      {{"rosw-ros34pw2", "Rosenbrock-W ROS34PW2 of Rang-Angermann 2005, order 3(2), L-stable, 4 stages, one linear solve a stage (no Newton iteration)", true}, Family::kRosenbrock, -1},
+      {{"rosw-ros34pw2", "Rosenbrock-W ROS34PW2 of Rang-Angermann 2005, order 3(2), L-stable, 4 stages, one linear solve a stage (no Newton iteration)", true, true}, Family::kRosenbrock, -1},
   };
   return m;
 }
@@ -53,6 +53,12 @@ const std::vector<IntegratorInfo>& integratorNames() {
     return out;
   }();
   return names;
+}
+
+const IntegratorInfo& integratorInfo(const std::string& name) {
+  const MethodEntry* m = findMethod(name);
+  if (!m) throw ParameterError("integrator '" + name + "'", "is not known (known: " + integratorNameList() + ")");
+  return m->info;
 }
 
 std::string integratorNameList() {

@@ -57,9 +57,13 @@ struct IntegratorInfo {
   std::string name;
   std::string description;  ///< one line: family, order of the pair, explicit or implicit
   bool implicit = false;
+  /// A W-method: its order holds with any approximation of the Jacobian, so a cheaper one will do.
+  bool any_jacobian = false;
 };
 /// Every method, in --help order.
 const std::vector<IntegratorInfo>& integratorNames();
+/// The method named `name` (integratorNames()); throws ParameterError for an unknown name.
+const IntegratorInfo& integratorInfo(const std::string& name);
 /// "name1 | name2 | ..." for help texts and error messages.
 std::string integratorNameList();
 

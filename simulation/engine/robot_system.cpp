@@ -214,22 +214,28 @@ bool RobotSystem::derivatives(double t, ConstState y, const Command* held, Eigen
   return true;
 }
 
-void RobotSystem::stiffJacobian(double t, ConstState y, const Command& held, Eigen::Ref<Eigen::MatrixXd> jac) {
+void RobotSystem::stiffJacobian(double t, ConstState y, const Command& held, Eigen::Ref<Eigen::MatrixXd> jac,
+                                ConfigurationColumns configuration) {
   const mjModel* m = model().mj();
   const int n_act = stateSize() - kIntegrals - 2 * nv_;
-  // Configuration columns by forward differences of the right-hand side (nv evaluations): the
-  // contact point's velocity J_c(q) q' moves with q, and through the friction's slope that is as
-  // stiff as the friction itself; a closed form would need MuJoCo's dJ/dq, which 2.2 lacks.
-  Eigen::VectorXd f0(stateSize()), f1(stateSize()), shifted = y;
-  if (!derivatives(t, y, &held, f0, nullptr)) throw std::runtime_error("non-finite state");
-  for (int j = 0; j < nv_; ++j) {
-    const double inc = std::sqrt(std::numeric_limits<double>::epsilon()) * std::max(1e-2, std::abs(y(j)));
-    shifted(j) = y(j) + inc;
-    if (!derivatives(t, shifted, &held, f1, nullptr)) throw std::runtime_error("non-finite state");
-    jac.col(j) = (f1 - f0) / inc;
-    shifted(j) = y(j);
+  const bool closed_form = configuration == ConfigurationColumns::kClosedForm;
+  if (closed_form) {
+    jac.setZero();
+  } else {
+    // Configuration columns by forward differences of the right-hand side (nv evaluations): the
+    // contact point's velocity J_c(q) q' moves with q, and through the friction's slope that is as
+    // stiff as the friction itself; a closed form would need MuJoCo's dJ/dq, which 2.2 lacks.
+    Eigen::VectorXd f0(stateSize()), f1(stateSize()), shifted = y;
+    if (!derivatives(t, y, &held, f0, nullptr)) throw std::runtime_error("non-finite state");
+    for (int j = 0; j < nv_; ++j) {
+      const double inc = std::sqrt(std::numeric_limits<double>::epsilon()) * std::max(1e-2, std::abs(y(j)));
+      shifted(j) = y(j) + inc;
+      if (!derivatives(t, shifted, &held, f1, nullptr)) throw std::runtime_error("non-finite state");
+      jac.col(j) = (f1 - f0) / inc;
+      shifted(j) = y(j);
+    }
+    jac.rightCols(stateSize() - nv_).setZero();
   }
-  jac.rightCols(stateSize() - nv_).setZero();
   setKinematics(y);
   const mjData* d = data_.mj();
   scratch_qvel_ = y.segment(nv_, nv_);
@@ -253,6 +259,8 @@ void RobotSystem::stiffJacobian(double t, ConstState y, const Command& held, Eig
     if (cj.d_velocity.isZero()) continue;
     const Eigen::Vector3d f = groundContactForce(setup_.ground, setup_.contact, c.radius_m, p, v).force_n;
     coupling.middleCols(nv_, nv_) += scratch_jacobian_.transpose() * cj.d_velocity * scratch_jacobian_;
+    // d p_c / d offset = J_c at the anchor, where every restart re-centres the offset.
+    if (closed_form) coupling.leftCols(nv_) += scratch_jacobian_.transpose() * cj.d_position * scratch_jacobian_;
     contact_work.segment(nv_, nv_) += (f.transpose() + v.transpose() * cj.d_velocity) * scratch_jacobian_;
   }
   for (size_t i = 0; i < setup_.actuators.size(); ++i) {
@@ -270,6 +278,12 @@ void RobotSystem::stiffJacobian(double t, ConstState y, const Command& held, Eig
     jac(integrals_ + 1, nv_ + dof) += tau0;
     actuatorDerivative(a, x.data(), command, theta, rate + drate, moved.data());
     jac.block(first, nv_ + dof, nx, 1) = (moved - base) / drate;
+    if (closed_form) {  // the joint angle's column: a series spring's torque and its motor's force
+      const double dtheta = step(theta);
+      actuatorDerivative(a, x.data(), command, theta + dtheta, rate, moved.data());
+      jac.block(first, dof, nx, 1) = (moved - base) / dtheta;
+      coupling(dof, dof) += (actuatorTorque(a, x.data(), command, theta + dtheta) - tau0) / dtheta;
+    }
     for (int k = 0; k < nx; ++k) {
       const double dx = step(x(k));
       x(k) += dx;
@@ -285,6 +299,7 @@ void RobotSystem::stiffJacobian(double t, ConstState y, const Command& held, Eig
   Eigen::MatrixXd accel(nv_, coupling.cols());
   mj_solveM(m, data_.mj(), accel.data(), coupling.data(), static_cast<int>(coupling.cols()));
   jac.block(nv_, nv_, nv_, nv_ + n_act) = accel.rightCols(nv_ + n_act);
+  if (closed_form) jac.block(nv_, 0, nv_, nv_) = accel.leftCols(nv_);
 }
 
 void RobotSystem::roots(double, ConstState y, Eigen::Ref<Eigen::VectorXd> g) {

@@ -104,7 +104,15 @@ class RobotSystem {
   ///   the energy integrals' rows: d(f.v)/dqvel = (f^T + v^T df/dv) J_c, d(tau theta')/d theta' = tau
   /// (ground_contact.hpp gives df/dv). The held command enters as in derivatives() (sampled
   /// control: no controller feedback). Accuracy is the error test's, never the Jacobian's.
-  void stiffJacobian(double t, ConstState y, const Command& held, Eigen::Ref<Eigen::MatrixXd> jacobian);
+  ///
+  /// kClosedForm: the configuration columns in closed form too, from the contacts' springs
+  /// (J_c^T (df_c/dp) J_c) and the actuators' joint-angle dependence (a series spring) alone,
+  /// gravity, the rigid body's own and the friction's d J_c / dq q' left out: one kinematics pass
+  /// instead of nv + 1 right-hand sides. Not a Newton-quality Jacobian; for a W-method, whose
+  /// order holds with any W (rosenbrock_integrator.hpp).
+  enum class ConfigurationColumns { kDifferences, kClosedForm };
+  void stiffJacobian(double t, ConstState y, const Command& held, Eigen::Ref<Eigen::MatrixXd> jacobian,
+                     ConfigurationColumns configuration = ConfigurationColumns::kDifferences);
   /// Per contact point: the gap, and the normal law k d + c d' (both continuous in y), into g
   /// (rootCount()). Allocates nothing.
   void roots(double t, ConstState y, Eigen::Ref<Eigen::VectorXd> g);

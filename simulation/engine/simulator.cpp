@@ -118,11 +118,16 @@ SimulationResult simulate(RobotSystem& sys, const Eigen::VectorXd& qpos0, const 
   // Sampled control holds the command: the stiff part of the Jacobian is the plant's alone and
   // costs about one right-hand side (RobotSystem::stiffJacobian). Continuous control has the
   // controller's feedback in the right-hand side: difference quotients see it.
+  // A W-method takes the configuration columns in closed form too (no right-hand sides): measured
+  // (work-precision benchmark, rosw-ros34pw2 at rtol 1e-4) 0.73 of the CPU on trot-omni's first
+  // second and 0.92 on Stupid Walking's, at the same error within 15 %.
   Integrator::Jacobian jacobian;
+  const auto columns = integratorInfo(io.method).any_jacobian ? RobotSystem::ConfigurationColumns::kClosedForm
+                                                              : RobotSystem::ConfigurationColumns::kDifferences;
   if (sampled)
-    jacobian = [&](double t, Integrator::ConstState y, Eigen::Ref<Eigen::MatrixXd> jac) -> int {
+    jacobian = [&, columns](double t, Integrator::ConstState y, Eigen::Ref<Eigen::MatrixXd> jac) -> int {
       try {
-        sys.stiffJacobian(t, y, held, jac);
+        sys.stiffJacobian(t, y, held, jac, columns);
         return jac.allFinite() ? 0 : 1;
       } catch (const std::exception&) {
         return 1;

@@ -273,6 +273,17 @@ TEST(RobotSystem, StiffJacobianMatchesDifferenceQuotientsWhereTheStiffnessIs) {
   EXPECT_GT(scale, 1e4);  // the friction's slope: stiff indeed
   EXPECT_LT((analytic.rightCols(n - nv) - velocity_and_actuators).cwiseAbs().maxCoeff(), 1e-5 * scale);
   EXPECT_LT((analytic.leftCols(nv) - dq.leftCols(nv)).cwiseAbs().maxCoeff(), 1e-3 * dq.leftCols(nv).cwiseAbs().maxCoeff());
+  // The W-method's closed form: the same velocity and actuator columns, and configuration columns
+  // from the contact springs and the series springs alone, which is most of them here (what it
+  // leaves out, gravity's and the rigid body's own dependence on the configuration, is slow).
+  Eigen::MatrixXd closed(n, n);
+  sys.stiffJacobian(0.0, y, held, closed, RobotSystem::ConfigurationColumns::kClosedForm);
+  EXPECT_LT((closed.rightCols(n - nv) - analytic.rightCols(n - nv)).cwiseAbs().maxCoeff(), 1e-9 * scale);
+  const Eigen::MatrixXd acceleration_rows = dq.block(nv, 0, n - nv, nv);
+  const double configuration_scale = acceleration_rows.cwiseAbs().maxCoeff();
+  EXPECT_GT(configuration_scale, 1e3);
+  const double left_out = (closed.block(nv, 0, n - nv, nv) - acceleration_rows).cwiseAbs().maxCoeff();
+  EXPECT_LT(left_out, 1e-2 * configuration_scale) << left_out / configuration_scale;  // 0.19 % when written
 }
 
 SimulationOptions stupidWalking(ScenarioSetup& setup) {
