@@ -94,11 +94,14 @@ TEST(SweepCommand, MpiRanksTakeChunksDynamicallyAndTheFileIsTheSame) {
   const std::string mpirun = VMC_MPIRUN;
   ASSERT_FALSE(mpirun.empty()) << "mpirun not found at configure time (install openmpi-bin)";
   // Simulation points (tens of ms each), so the run is still going when it is interrupted: an
-  // analyze sweep of the same size finishes within the polling interval.
+  // analyze sweep of the same size finishes within the polling interval. mpirun takes about a
+  // second to deliver the SIGTERM; in that second 0.25-s knee bends on 120 points finished the
+  // whole sweep on 2026-12-24 (merged, the journals gone), so the points are 1 s and 240 now
+  // (about 60 of them done when the signal lands).
   const fs::path spec_file = scratch("dynamic_spec.toml");
   std::ofstream(spec_file) << "job = \"sim\"\noutputs = [\"x_dev_max\", \"pass\"]\n[sim]\nscenario = \"knee-bends\"\n"
-                              "t_end = 0.25\n[[parameter]]\nname = \"k_z\"\ngrid = \"linear\"\nfrom = 1000.0\nto = 2000.0\n"
-                              "count = 12\n[[parameter]]\nname = \"k_x\"\ngrid = \"linear\"\nfrom = 300.0\nto = 500.0\ncount = 10\n";
+                              "t_end = 1.0\n[[parameter]]\nname = \"k_z\"\ngrid = \"linear\"\nfrom = 1000.0\nto = 2000.0\n"
+                              "count = 24\n[[parameter]]\nname = \"k_x\"\ngrid = \"linear\"\nfrom = 300.0\nto = 500.0\ncount = 10\n";
   const std::string spec = spec_file.string();
   const fs::path reference = scratch("dynamic_reference.csv"), ranks = scratch("dynamic_ranks.csv");
   ASSERT_EQ(shell(std::string(VMC_BINARY) + " sweep " + spec + " -j 2 --out " + reference.string()), 0);
