@@ -68,8 +68,7 @@ std::string integratorNameList() {
 }
 
 void validate(const IntegratorOptions& o) {
-  if (!o.method.empty() && !findMethod(o.method))
-    throw ParameterError("integrator '" + o.method + "'", "is not known (known: " + integratorNameList() + ")");
+  if (!o.method.empty()) integratorInfo(o.method);  // throws for an unknown name
   requirePositive("rtol", o.relative_tolerance, "relative tolerance");
   requirePositive("atol", o.absolute_tolerance, "absolute tolerance");
   requireNonNegative("max_step", o.max_step_s, "s");

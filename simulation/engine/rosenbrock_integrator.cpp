@@ -26,7 +26,6 @@ const RosenbrockTable& ros34pw2() {
     const double b_hat[] = {3.7810903145819369e-01, -9.6042292212423178e-02, 5.0e-01, 2.1793326075422950e-01};
     std::copy(b, b + 4, r.b);
     std::copy(b_hat, b_hat + 4, r.b_hat);
-    r.order = 3;
     r.embedded_order = 2;
     return r;
   }();
@@ -226,10 +225,12 @@ bool RosenbrockW::locateRoots(double h, Result& r) {
   g_lo_ = g_;
   g_hi_ = g_new_;
   for (int iteration = 0; iteration < 200 && hi - lo > tol; ++iteration) {
-    double fraction = 0.5;
-    if (iteration % 2 == 0)
+    double fraction = 0.5;  // bisection
+    if (iteration % 2 == 0) {  // secant: the earliest of the crossings the bracket holds (one at least)
+      fraction = 1.0;
       for (int i = 0; i < n_roots_; ++i)
-        if (crossed(g_lo_(i), g_hi_(i))) fraction = std::min(fraction == 0.5 ? 1.0 : fraction, g_lo_(i) / (g_lo_(i) - g_hi_(i)));
+        if (crossed(g_lo_(i), g_hi_(i))) fraction = std::min(fraction, g_lo_(i) / (g_lo_(i) - g_hi_(i)));
+    }
     const double mid = std::clamp(lo + fraction * (hi - lo), lo + 0.5 * tol, hi - 0.5 * tol);
     interpolate(t0, h, mid, y_interp_);
     roots_(mid, y_interp_, g_mid_);

@@ -24,7 +24,7 @@ struct RosenbrockTable {
   double alpha[kStages][kStages] = {};            ///< strictly lower
   double gamma_below[kStages][kStages] = {};      ///< gamma_ij, strictly lower
   double b[kStages] = {}, b_hat[kStages] = {};
-  int order = 0, embedded_order = 0;
+  int embedded_order = 0;  ///< of b_hat: the error estimate's exponent is 1 / (embedded_order + 1)
 };
 
 /// ROS34PW2 of J. Rang and L. Angermann, "New Rosenbrock W-methods of order 3 for partial

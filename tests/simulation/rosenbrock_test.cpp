@@ -1,5 +1,6 @@
 // The Rosenbrock-W integrator (rosw-ros34pw2): its order with any W, as a W-method must keep it,
-// its embedded estimate, L-stability on a stiff problem, and its root location.
+// and large steps on a stiff problem with a lagged W. Its root location, restarts and counters are
+// tested with every other method in integrator_test.cpp.
 #include <cmath>
 
 #include <gtest/gtest.h>
