@@ -108,12 +108,13 @@ int SweepCommand::run() {
   if (group.rank() == 0) {
     std::cerr << "vmc sweep: " << s.points << " points (" << s.computed << " computed by rank 0, " << s.reused
               << " from journals, " << s.failed << " failed) -> " << typed << "\n";
+    std::optional<SweepGrid> grid;  // read once for the summary and the maps
     std::vector<std::string> summary;
-    if (mappable(spec)) summary = sweepSummary(readSweepGrid(spec, csv.absolute.string()));
+    if (mappable(spec)) grid = readSweepGrid(spec, csv.absolute.string()), summary = sweepSummary(*grid);
     for (const std::string& line : summary) std::cerr << "vmc sweep: " << line << "\n";
     if (OutputDirectory* folder = maps ? &*maps : scratch ? &*scratch : nullptr) {
-      if (mappable(spec))
-        for (const std::string& note : writeSweepMaps(*folder, spec, csv.absolute.string())) std::cerr << "vmc sweep: " << note << "\n";
+      if (grid)
+        for (const std::string& note : writeSweepMaps(*folder, *grid)) std::cerr << "vmc sweep: " << note << "\n";
       std::filesystem::copy_file(csv.absolute, folder->file("sweep.csv"));
       nlohmann::json parameters = nlohmann::json::array();
       for (const SweepParameter& p : spec.parameters) {

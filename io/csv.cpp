@@ -32,38 +32,43 @@ std::string csvQuoted(const std::string& field) {
   return q + "\"";
 }
 
-void splitCsvLine(const std::string& line, std::vector<std::string>& fields) {
-  size_t n = 0;
-  const auto next = [&]() -> std::string& {
-    if (n == fields.size()) fields.emplace_back();
-    std::string& f = fields[n++];
-    f.clear();
-    return f;
-  };
-  if (line.find('"') == std::string::npos) {  // no quotes (every number field): cut at the commas
-    for (size_t start = 0;; ) {
+void splitCsvFields(std::string_view line, std::vector<std::string_view>& fields) {
+  fields.clear();
+  if (line.find('"') == std::string_view::npos) {  // no quotes (every number field): cut at the commas
+    for (size_t start = 0;;) {
       const size_t comma = line.find(',', start);
-      next().assign(line, start, comma == std::string::npos ? std::string::npos : comma - start);
-      if (comma == std::string::npos) break;
+      fields.push_back(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
+      if (comma == std::string_view::npos) return;
       start = comma + 1;
     }
-  } else {
-    std::string* field = &next();
-    bool quoted = false;
-    for (size_t i = 0; i < line.size(); ++i) {
-      const char c = line[i];
-      if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') *field += line[++i];
-      else if (c == '"') quoted = !quoted;
-      else if (c == ',' && !quoted) field = &next();
-      else *field += c;
-    }
   }
-  fields.resize(n);
+  bool quoted = false;  // "" inside quotes toggles twice: no special case needed to find the commas
+  size_t start = 0;
+  for (size_t i = 0; i < line.size(); ++i) {
+    if (line[i] == '"') quoted = !quoted;
+    else if (line[i] == ',' && !quoted) fields.push_back(line.substr(start, i - start)), start = i + 1;
+  }
+  fields.push_back(line.substr(start));
+}
+
+std::string csvUnquoted(std::string_view field) {
+  std::string text;
+  bool quoted = false;
+  for (size_t i = 0; i < field.size(); ++i) {
+    const char c = field[i];
+    if (quoted && c == '"' && i + 1 < field.size() && field[i + 1] == '"') text += field[++i];
+    else if (c == '"') quoted = !quoted;
+    else text += c;
+  }
+  return text;
 }
 
 std::vector<std::string> splitCsvLine(const std::string& line) {
+  std::vector<std::string_view> views;
+  splitCsvFields(line, views);
   std::vector<std::string> fields;
-  splitCsvLine(line, fields);
+  fields.reserve(views.size());
+  for (std::string_view v : views) fields.push_back(csvUnquoted(v));
   return fields;
 }
 

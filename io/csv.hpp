@@ -3,6 +3,7 @@
 // parsed here, and written through the checked writes of checked_write.hpp.
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "io/output_directory.hpp"
@@ -24,8 +25,14 @@ std::string csvQuoted(const std::string& field);
 
 /// The fields of one line, quotes removed ("" inside quotes is one quote).
 std::vector<std::string> splitCsvLine(const std::string& line);
-/// The same into `fields`, reusing its strings' storage: for reading many lines (a sweep's CSV and
-/// journals, 10^5-10^6 rows), where a fresh vector of fresh strings per line was most of the reading.
-void splitCsvLine(const std::string& line, std::vector<std::string>& fields);
+
+/// The fields of one line as views into it, each as written (a quoted field keeps its quotes:
+/// csvUnquoted gives its text); a comma inside quotes does not split. For reading many lines (a
+/// sweep's CSV and journals, 10^6 rows and more), where copying every field into a string was
+/// most of the reading: on rank 0 after every rank has finished, so the others wait for it.
+void splitCsvFields(std::string_view line, std::vector<std::string_view>& fields);
+
+/// A field as splitCsvFields gives it, without its quotes ("" inside quotes is one quote).
+std::string csvUnquoted(std::string_view field);
 
 }  // namespace vmc

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
+#include <string_view>
 
 #include "io/csv.hpp"
 #include "models/parameter_error.hpp"
@@ -14,7 +15,7 @@ namespace vmc {
 namespace {
 
 /// A field vmc wrote (%.17g, inf, -inf or empty) as a number; NaN for anything else.
-double number(const std::string& field) {
+double number(std::string_view field) {
   double x = NAN;
   const std::from_chars_result r = std::from_chars(field.data(), field.data() + field.size(), x);
   return r.ec == std::errc() && r.ptr == field.data() + field.size() ? x : NAN;
@@ -55,44 +56,35 @@ SweepGrid readSweepGrid(const SweepSpec& spec, const std::string& csv_path) {
   for (size_t d = 2; d < spec.parameters.size(); ++d) further.push_back(column(spec.parameters[d].name));
   for (const std::string& o : spec.outputs) outputs.push_back(column(o));
   // One pass, keeping only the first slice of the further parameters (the values the first row
-  // has) and of each row only its numbers: the summary of every `vmc sweep` reads its whole CSV
-  // here, and holding every row's fields (and copying the slice's) made this about a tenth of a
-  // 160 000-point analysis sweep, a serial tail on rank 0 while other ranks wait.
-  struct Row {
-    double x, y;
-    std::vector<double> outputs;
-    std::string error;
-  };
-  std::vector<Row> slice;
+  // has) and of each row only its numbers, read from views into the line: the summary of every
+  // `vmc sweep` reads its whole CSV here, a serial tail on rank 0 while the other ranks wait
+  // (copying every field into a string, and a vector and a string per point, made this 0.35-0.48 s
+  // of an 800 000-point sweep of 14 s; now 0.27).
+  std::vector<double> xs, ys;
+  const auto count = [](const SweepParameter& p) { return p.kind == GridKind::List ? p.values.size() : static_cast<size_t>(p.count); };
+  const size_t slice = count(spec.parameters[0]) * count(spec.parameters[1]);  // the rows kept from a complete CSV
+  xs.reserve(slice), ys.reserve(slice), g.points.reserve(slice), g.values.reserve(slice * outputs.size());
   std::vector<std::string> first_further;
-  std::vector<std::string> r;
+  std::vector<std::string_view> r;
   while (std::getline(csv, line)) {
     if (line.empty()) continue;
-    splitCsvLine(line, r);
+    splitCsvFields(line, r);
     if (r.size() < header.size()) throw std::runtime_error(csv_path + ": a row has fewer fields than the header");
-    if (first_further.empty() && slice.empty())
-      for (size_t c : further) first_further.push_back(r[c]);
+    if (first_further.empty() && xs.empty())
+      for (size_t c : further) first_further.emplace_back(r[c]);
     bool first = true;
     for (size_t k = 0; k < further.size(); ++k) first = first && r[further[k]] == first_further[k];
     if (!first) continue;
-    Row row{number(r[cx]), number(r[cy]), {}, r[ce]};
-    row.outputs.reserve(outputs.size());
-    for (size_t c : outputs) row.outputs.push_back(number(r[c]));
-    slice.push_back(std::move(row));
+    xs.push_back(number(r[cx])), ys.push_back(number(r[cy]));
+    g.points.push_back({0, 0, !r[ce].empty()});
+    for (size_t c : outputs) g.values.push_back(number(r[c]));
   }
-  for (const Row& r : slice) g.x_values.push_back(r.x), g.y_values.push_back(r.y);
-  for (std::vector<double>* v : {&g.x_values, &g.y_values}) {
-    std::sort(v->begin(), v->end());
-    v->erase(std::unique(v->begin(), v->end()), v->end());
+  for (auto [values, all] : {std::pair{&g.x_values, &xs}, std::pair{&g.y_values, &ys}}) {
+    *values = *all;
+    std::sort(values->begin(), values->end());
+    values->erase(std::unique(values->begin(), values->end()), values->end());
   }
-  g.points.reserve(slice.size());
-  for (Row& r : slice) {
-    SweepGridPoint p;
-    p.ix = indexOf(g.x_values, r.x), p.iy = indexOf(g.y_values, r.y);
-    p.outputs = std::move(r.outputs);
-    p.error = std::move(r.error);
-    g.points.push_back(std::move(p));
-  }
+  for (size_t i = 0; i < g.points.size(); ++i) g.points[i].ix = indexOf(g.x_values, xs[i]), g.points[i].iy = indexOf(g.y_values, ys[i]);
   return g;
 }
 

@@ -11,9 +11,8 @@
 namespace vmc {
 
 struct SweepGridPoint {
-  size_t ix = 0, iy = 0;       ///< indices into SweepGrid::x_values / y_values
-  std::vector<double> outputs; ///< NaN where the CSV field is empty (a failed point, or no value)
-  std::string error;           ///< the point's error message; empty when it succeeded
+  size_t ix = 0, iy = 0;  ///< indices into SweepGrid::x_values / y_values
+  bool failed = false;    ///< the point's error field is set (its outputs are NaN)
 };
 
 struct SweepGrid {
@@ -23,7 +22,12 @@ struct SweepGrid {
   std::vector<double> x_values, y_values;  ///< sorted, distinct
   std::vector<std::string> outputs;
   std::vector<SweepGridPoint> points;      ///< one per grid cell present in the CSV
+  /// points.size() x outputs.size(), one point's outputs after another (one block, not a vector per
+  /// point: 10^6 points are read on rank 0 after every sweep); NaN where the CSV field is empty.
+  std::vector<double> values;
   size_t further_parameters = 0;           ///< parameters beyond the first two (the map shows their first slice)
+
+  double value(size_t point, size_t output) const { return values[point * outputs.size() + output]; }
 };
 
 /// Throws ParameterError("plots", ...) unless the spec is a grid or list sweep of two or more

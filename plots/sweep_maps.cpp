@@ -46,7 +46,10 @@ void writeCellRow(std::ostream& f, const Cell& c) {
 std::string boundarySegments(const SweepGrid& g, size_t k, const PassLevel& level, const std::vector<double>& xe,
                              const std::vector<double>& ye) {
   std::vector<std::vector<double>> value(g.x_values.size(), std::vector<double>(g.y_values.size(), NAN));
-  for (const SweepGridPoint& p : g.points) value[p.ix][p.iy] = p.error.empty() ? p.outputs[k] : NAN;
+  for (size_t i = 0; i < g.points.size(); ++i) {
+    const SweepGridPoint& p = g.points[i];
+    value[p.ix][p.iy] = p.failed ? NAN : g.value(i, k);
+  }
   const auto side = [&](double v) { return v >= level.level; };
   std::ostringstream s;
   for (size_t i = 0; i < g.x_values.size(); ++i)
@@ -87,8 +90,8 @@ Figure mapFigure(const OutputDirectory& out, const SweepGrid& g, size_t k) {
   const std::string stem = "map_" + output;
   const std::vector<double> xe = cellEdges(g.x_values, g.log_x), ye = cellEdges(g.y_values, g.log_y);
   std::vector<double> finite;
-  for (const SweepGridPoint& p : g.points)
-    if (p.error.empty() && std::isfinite(p.outputs[k])) finite.push_back(p.outputs[k]);
+  for (size_t i = 0; i < g.points.size(); ++i)
+    if (!g.points[i].failed && std::isfinite(g.value(i, k))) finite.push_back(g.value(i, k));
   const double lo = finite.empty() ? 0.0 : *std::min_element(finite.begin(), finite.end());
   const double hi = finite.empty() ? 1.0 : *std::max_element(finite.begin(), finite.end());
   std::ostringstream cells, failed, blank;
@@ -96,10 +99,10 @@ Figure mapFigure(const OutputDirectory& out, const SweepGrid& g, size_t k) {
   failed << "# " << g.x_name << "," << g.y_name << ",x_lo,x_hi,y_lo,y_hi (points that failed with an error)\n";
   blank << "# " << g.x_name << "," << g.y_name << ",x_lo,x_hi,y_lo,y_hi (points without a value)\n";
   size_t n_cells = 0, n_failed = 0, n_blank = 0;
-  for (const SweepGridPoint& p : g.points) {
-    const Cell c = cellOf(g, p, xe, ye);
-    const double v = p.outputs[k];
-    if (!p.error.empty()) writeCellRow(failed, c), failed << "\n", ++n_failed;
+  for (size_t i = 0; i < g.points.size(); ++i) {
+    const Cell c = cellOf(g, g.points[i], xe, ye);
+    const double v = g.value(i, k);
+    if (g.points[i].failed) writeCellRow(failed, c), failed << "\n", ++n_failed;
     else if (std::isnan(v)) writeCellRow(blank, c), blank << "\n", ++n_blank;
     else {
       // An infinite margin (an ideal actuator) is drawn at the end of the colour scale.
@@ -151,14 +154,12 @@ Figure mapFigure(const OutputDirectory& out, const SweepGrid& g, size_t k) {
 
 }  // namespace
 
-std::vector<std::string> writeSweepMaps(const OutputDirectory& out, const SweepSpec& spec, const std::string& csv_path) {
-  const SweepGrid grid = readSweepGrid(spec, csv_path);
+std::vector<std::string> writeSweepMaps(const OutputDirectory& out, const SweepGrid& grid) {
   std::vector<Figure> figures;
   std::vector<std::string> notes;
   for (size_t k = 0; k < grid.outputs.size(); ++k) {
-    const bool any_value = std::any_of(grid.points.begin(), grid.points.end(), [&](const SweepGridPoint& p) {
-      return p.error.empty() && std::isfinite(p.outputs[k]);
-    });
+    bool any_value = false;
+    for (size_t i = 0; i < grid.points.size() && !any_value; ++i) any_value = !grid.points[i].failed && std::isfinite(grid.value(i, k));
     if (any_value) figures.push_back(mapFigure(out, grid, k));
     else notes.push_back("map of " + grid.outputs[k] + " skipped: no point has a finite value to draw");
   }

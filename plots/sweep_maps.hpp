@@ -9,15 +9,14 @@
 #include <vector>
 
 #include "io/output_directory.hpp"
-#include "sweeps/sweep_spec.hpp"
+#include "plots/sweep_grid.hpp"
 
 namespace vmc {
 
-/// Needs a Cartesian (grid or list) sweep of at least two parameters; reads the sweep's CSV.
-/// Writes map_OUTPUT.csv (one row per drawn cell: centre, edges, value), map_OUTPUT_failed.csv and
+/// The grid of a Cartesian sweep of two or more parameters, as readSweepGrid reads it. Writes map_OUTPUT.csv (one row per drawn cell: centre, edges, value), map_OUTPUT_failed.csv and
 /// map_OUTPUT_boundary.csv when there are any, and the figure map_OUTPUT (PNG, SVG, .gp). An
 /// output with no finite value over the map (passivity_fail_lo where every point is passive) has
 /// nothing to draw: it is skipped, and the returned notes say so, one line each.
-std::vector<std::string> writeSweepMaps(const OutputDirectory& out, const SweepSpec& spec, const std::string& csv_path);
+std::vector<std::string> writeSweepMaps(const OutputDirectory& out, const SweepGrid& grid);
 
 }  // namespace vmc

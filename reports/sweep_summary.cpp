@@ -40,10 +40,11 @@ std::vector<std::string> sweepSummary(const SweepGrid& g) {
     // state[i][j]: 1 pass, 0 fail, -1 no value (an error, or no output).
     std::vector<std::vector<int>> state(nx, std::vector<int>(ny, -1));
     size_t passing = 0, failing = 0, errors = 0;
-    for (const SweepGridPoint& p : g.points) {
-      const double v = p.outputs[k];
-      if (!p.error.empty()) ++errors;
-      if (!p.error.empty() || std::isnan(v)) continue;
+    for (size_t i = 0; i < g.points.size(); ++i) {
+      const SweepGridPoint& p = g.points[i];
+      const double v = g.value(i, k);
+      if (p.failed) ++errors;
+      if (p.failed || std::isnan(v)) continue;
       const bool pass = level->pass_above ? v >= level->level : v < level->level;
       state[p.ix][p.iy] = pass;
       (pass ? passing : failing)++;

@@ -2,11 +2,12 @@
 
 #include <algorithm>
 #include <atomic>
+#include <charconv>
 #include <chrono>
 #include <fstream>
-#include <map>
 #include <mutex>
 #include <stdexcept>
+#include <string_view>
 
 #include "io/checked_write.hpp"
 #include "io/csv.hpp"
@@ -50,7 +51,12 @@ std::string row(const SweepSpec& spec, long index, const std::vector<double>& po
 
 std::string readText(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  std::string text;
+  std::error_code ec;
+  if (const uintmax_t size = fs::file_size(path, ec); !ec) text.reserve(size);
+  char block[1 << 16];
+  while (in.read(block, sizeof block) || in.gcount() > 0) text.append(block, static_cast<size_t>(in.gcount()));
+  return text;
 }
 
 std::string journalPrefix(const fs::path& csv) { return csv.filename().string() + ".journal."; }
@@ -65,40 +71,55 @@ std::vector<fs::path> journals(const fs::path& csv) {
   return found;
 }
 
-/// Every complete journal line, by point index (a line cut by a kill has no newline or too few
-/// fields). Refuses (ParameterError) a journal of another record and, with check_points, a row that
-/// is not the spec's point of its index: stale rows are never mixed in. The final merge skips that
-/// check: it read the older journals' rows at the start (checked then) and this run wrote the rest;
-/// formatting every parameter again was a third of that serial merge on rank 0.
-std::map<long, std::string> readJournals(const fs::path& csv, size_t fields, const std::string& hash,
-                                         const std::vector<std::vector<double>>& points, bool check_points) {
-  std::map<long, std::string> rows;
-  std::vector<std::string> f;
-  for (const fs::path& path : journals(csv)) {
-    const std::string text = readText(path);
+/// Journal rows by point index, as views into the journals' texts (held here). The final merge
+/// moves every row of the sweep on rank 0 while the other ranks wait: a map of copied lines (and
+/// every field copied to find the index) was 0.66 of its 0.77 s on an 800 000-point sweep.
+struct JournalRows {
+  std::vector<std::string> texts;
+  std::vector<std::string_view> rows;  ///< one per point; empty where no journal has it
+  long count = 0;                      ///< rows present
+};
+
+/// Every complete journal line (a line cut by a kill has no newline or too few fields), the first
+/// of each index. Refuses (ParameterError) a journal of another record and, with check_points, a
+/// row that is not the spec's point of its index: stale rows are never mixed in. The final merge
+/// skips that check: it read the older journals' rows at the start (checked then) and this run
+/// wrote the rest; formatting every parameter again was a third of that serial merge on rank 0.
+JournalRows readJournals(const fs::path& csv, size_t fields, const std::string& hash,
+                         const std::vector<std::vector<double>>& points, bool check_points) {
+  JournalRows journal;
+  journal.rows.resize(points.size());
+  const std::vector<fs::path> paths = journals(csv);
+  journal.texts.reserve(paths.size());  // the views below point into these strings: no reallocation
+  std::vector<std::string_view> f;
+  for (const fs::path& path : paths) {
+    const std::string_view text = journal.texts.emplace_back(readText(path));
     const size_t first_end = text.find('\n');
-    if (first_end == std::string::npos) continue;  // killed before its header was out: nothing in it
-    const std::string first = text.substr(0, first_end);
+    if (first_end == std::string_view::npos) continue;  // killed before its header was out: nothing in it
+    const std::string_view first = text.substr(0, first_end);
     if (first != kJournalHeader + hash)
       throw ParameterError("--resume", "journal " + path.filename().string() + " was written for another spec or vmc version (" +
-                                           first + "; this sweep's record is " + hash + "): delete it");
+                                           std::string(first) + "; this sweep's record is " + hash + "): delete it");
     size_t start = first_end + 1;
-    for (size_t end; (end = text.find('\n', start)) != std::string::npos; start = end + 1) {
-      splitCsvLine(text.substr(start, end - start), f);
+    for (size_t end; (end = text.find('\n', start)) != std::string_view::npos; start = end + 1) {
+      const std::string_view line = text.substr(start, end - start);
+      splitCsvFields(line, f);
       if (f.size() != fields) continue;
-      char* stop = nullptr;
-      const long index = std::strtol(f[0].c_str(), &stop, 10);
-      if (f[0].empty() || *stop != '\0' || index < 0 || index >= static_cast<long>(points.size()))
-        throw ParameterError("--resume", "journal " + path.filename().string() + " has a row for point '" + f[0] +
+      long index = -1;
+      const std::from_chars_result r = std::from_chars(f[0].data(), f[0].data() + f[0].size(), index);
+      if (f[0].empty() || r.ec != std::errc() || r.ptr != f[0].data() + f[0].size() || index < 0 ||
+          index >= static_cast<long>(points.size()))
+        throw ParameterError("--resume", "journal " + path.filename().string() + " has a row for point '" + std::string(f[0]) +
                                              "', which this sweep of " + std::to_string(points.size()) + " points does not have");
       for (size_t k = 0; check_points && k < points[index].size(); ++k)
         if (f[1 + k] != exactNumber(points[index][k]))
-          throw ParameterError("--resume", "journal " + path.filename().string() + " has point " + f[0] + " at " + f[1 + k] +
-                                               " where the spec's point is at " + exactNumber(points[index][k]) + ": delete the journals");
-      rows.emplace(index, text.substr(start, end - start));
+          throw ParameterError("--resume", "journal " + path.filename().string() + " has point " + std::string(f[0]) + " at " +
+                                               std::string(f[1 + k]) + " where the spec's point is at " +
+                                               exactNumber(points[index][k]) + ": delete the journals");
+      if (journal.rows[index].empty()) journal.rows[index] = line, ++journal.count;
     }
   }
-  return rows;
+  return journal;
 }
 
 /// Refuses to resume from journals that were not computed from this very spec.
@@ -115,13 +136,13 @@ void checkResumable(const fs::path& csv, const SweepRecord& record, bool have_jo
                                          "; restore it, or delete the journals and run without --resume");
 }
 
-/// The merged CSV, written as a whole or not at all.
-long writeCsvFile(const fs::path& csv, const std::string& head, const std::map<long, std::string>& rows) {
+/// The merged CSV (every point's row present), written as a whole or not at all.
+long writeCsvFile(const fs::path& csv, const std::string& head, const std::vector<std::string_view>& rows) {
   AtomicFile out(csv);
   std::string buffer = head + "\n";
   long failed = 0;
-  for (const auto& [index, line] : rows) {
-    buffer += line + "\n";
+  for (const std::string_view line : rows) {
+    buffer.append(line).push_back('\n');
     failed += line.back() != ',' ? 1 : 0;  // the last field, error, is empty on success
     if (buffer.size() > (1u << 20)) out.write(buffer), buffer.clear();
   }
@@ -162,7 +183,8 @@ SweepSummary runSweep(const SweepSpec& spec, const SweepOptions& options, const 
   if (!options.resume && (have_journals || have_record))
     throw ParameterError(options.shown, "journals of an interrupted sweep exist beside it: run with --resume to finish "
                                         "it, or delete them");
-  std::map<long, std::string> done;
+  JournalRows done;
+  done.rows.resize(points.size());
   if (options.resume) {
     checkResumable(csv, record, have_journals);
     done = readJournals(csv, fields, hash, points, /*check_points=*/true);
@@ -179,12 +201,12 @@ SweepSummary runSweep(const SweepSpec& spec, const SweepOptions& options, const 
   // tail short, at least one per ~20 asks per worker keeps the counter's traffic low.
   std::vector<long> todo;
   for (long i = 0; i < static_cast<long>(points.size()); ++i)
-    if (!done.count(i)) todo.push_back(i);
+    if (done.rows[i].empty()) todo.push_back(i);
   const long total = static_cast<long>(todo.size());
   const long chunk = std::clamp<long>(total / (20L * group.size() * options.threads), 1, 256);
   SweepSummary summary;
   summary.points = static_cast<long>(points.size());
-  summary.reused = static_cast<long>(done.size());
+  summary.reused = done.count;
 
   const fs::path journal_path = csv.parent_path() / (journalPrefix(csv) + std::to_string(group.rank()) + "." +
                                                      std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
@@ -221,11 +243,12 @@ SweepSummary runSweep(const SweepSpec& spec, const SweepOptions& options, const 
   group.barrier();  // all ranks' journals complete
 
   if (group.rank() == 0) {
-    const std::map<long, std::string> all = readJournals(csv, fields, hash, points, /*check_points=*/false);
-    if (static_cast<long>(all.size()) != summary.points)
-      throw std::runtime_error("sweep: " + std::to_string(all.size()) + " of " + std::to_string(summary.points) +
+    done = {};  // its rows are read again with the rest: the journals' texts are held only once
+    const JournalRows all = readJournals(csv, fields, hash, points, /*check_points=*/false);
+    if (all.count != summary.points)
+      throw std::runtime_error("sweep: " + std::to_string(all.count) + " of " + std::to_string(summary.points) +
                                " points in the journals; the journals are kept, rerun with --resume");
-    summary.failed = writeCsvFile(csv, head, all);
+    summary.failed = writeCsvFile(csv, head, all.rows);
     for (const fs::path& j : journals(csv)) fs::remove(j);
     fs::remove(recordPath(csv));
   }

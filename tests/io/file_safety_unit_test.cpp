@@ -140,5 +140,20 @@ TEST(Csv, FieldsSurviveQuotingAndNonFiniteValuesAreEmpty) {
   EXPECT_EQ(csvText({"a", "b"}, {{1.5, std::nan("")}, {HUGE_VAL, 2.0}}), "a,b\n1.5,\n,2\n");
 }
 
+TEST(Csv, FieldViewsKeepQuotesAndSplitOnlyOutsideThem) {
+  const std::string field = "a, \"b\",, c";
+  const std::string line = "7,," + csvQuoted(field) + ",1e-3";
+  std::vector<std::string_view> views{"left over"};
+  splitCsvFields(line, views);
+  ASSERT_EQ(views.size(), 4u);
+  EXPECT_EQ(views[0], "7");
+  EXPECT_EQ(views[1], "");
+  EXPECT_EQ(views[2], csvQuoted(field));
+  EXPECT_EQ(csvUnquoted(views[2]), field);
+  EXPECT_EQ(views[3], "1e-3");
+  splitCsvFields("", views);
+  EXPECT_EQ(views, std::vector<std::string_view>{""});
+}
+
 }  // namespace
 }  // namespace vmc

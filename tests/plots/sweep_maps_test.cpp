@@ -59,7 +59,7 @@ TEST_F(SweepMapsTest, OneCellPerPointCentredOnItWithItsOwnValue) {
   const SweepSpec spec = SweepSpec::load((dir_ / "spec.toml").string());
   {
     OutputDirectory out(dir_ / "maps");
-    writeSweepMaps(out, spec, (dir_ / "sweep.csv").string());
+    writeSweepMaps(out, readSweepGrid(spec, (dir_ / "sweep.csv").string()));
     out.commit();
   }
   const auto cells = dataLines(dir_ / "maps" / "map_stable.csv");
@@ -90,7 +90,7 @@ TEST_F(SweepMapsTest, BoundaryRunsBetweenNeighboursOnEitherSideOfThePassLevel) {
   const SweepSpec spec = SweepSpec::load((dir_ / "spec.toml").string());
   {
     OutputDirectory out(dir_ / "maps");
-    writeSweepMaps(out, spec, (dir_ / "sweep.csv").string());
+    writeSweepMaps(out, readSweepGrid(spec, (dir_ / "sweep.csv").string()));
     out.commit();
   }
   // Margins (ζ_v = 0.5 row: 3, 1.5, failed; 0.7 row: 2.5, 0.8, 0.2) against the level 1: the
