@@ -61,8 +61,7 @@ SweepGrid readSweepGrid(const SweepSpec& spec, const std::string& csv_path) {
   // (copying every field into a string, and a vector and a string per point, made this 0.35-0.48 s
   // of an 800 000-point sweep of 14 s; now 0.27).
   std::vector<double> xs, ys;
-  const auto count = [](const SweepParameter& p) { return p.kind == GridKind::List ? p.values.size() : static_cast<size_t>(p.count); };
-  const size_t slice = count(spec.parameters[0]) * count(spec.parameters[1]);  // the rows kept from a complete CSV
+  const size_t slice = spec.parameters[0].valueCount() * spec.parameters[1].valueCount();  // the rows kept from a complete CSV
   xs.reserve(slice), ys.reserve(slice), g.points.reserve(slice), g.values.reserve(slice * outputs.size());
   std::vector<std::string> first_further;
   std::vector<std::string_view> r;

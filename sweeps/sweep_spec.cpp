@@ -91,7 +91,7 @@ std::string pointCountText(double n) {
 double SweepSpec::pointCount() const {
   if (!parameters.empty() && parameters.front().kind == GridKind::LatinHypercube) return samples;
   double n = 1.0;  // a double: a product of counts that overflows an integer still compares right
-  for (const SweepParameter& p : parameters) n *= p.kind == GridKind::List ? p.values.size() : p.count;
+  for (const SweepParameter& p : parameters) n *= static_cast<double>(p.valueCount());
   return n;
 }
 

@@ -34,6 +34,9 @@ struct SweepParameter {
   double from = 0.0, to = 0.0;
   int count = 0;
   std::vector<double> values;  ///< for List
+
+  /// How many values a grid or list parameter takes (count, or the list's length).
+  size_t valueCount() const { return kind == GridKind::List ? values.size() : static_cast<size_t>(count); }
 };
 
 /// At most this many points in one sweep (each parameter's count, samples, and their product),
